@@ -1,0 +1,9 @@
+# The conformance side: the only part of glff that links Mesa's OSMesa.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+find_package(OpenImageIO REQUIRED)
+
+add_library(glff_conformance STATIC backends.cpp image_diff.cpp)
+target_compile_definitions(glff_conformance PUBLIC GL_GLEXT_PROTOTYPES)
+target_include_directories(glff_conformance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glff_conformance PUBLIC glff PkgConfig::OSMESA OpenImageIO::OpenImageIO glff_options)

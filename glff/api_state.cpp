@@ -1,0 +1,687 @@
+// GL entry points that set or query state: enables, lights, materials, the light model, culling,
+// depth, clears, viewport, errors. Error rules follow GL 1.5 and Mesa 22.3 (main/light.c,
+// main/enable.c, main/depth.c, main/viewport.c, vbo's glMaterial), including where Mesa is more
+// lenient than the spec (glLightf with a vector parameter reads one value and zeros).
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include "context_impl.h"
+#include "mesa_rules.h"
+
+namespace glff {
+
+#define GLFF_OUTSIDE_BEGIN_END(c)          \
+  do {                                     \
+    if ((c).insideBeginEnd) {              \
+      (c).setError(GL_INVALID_OPERATION);  \
+      return;                              \
+    }                                      \
+  } while (0)
+
+namespace {
+
+// GL 1.5 table 2.9: a signed integer colour component maps to [-1, 1] by (2c + 1) / (2^32 - 1)
+// (INT_TO_FLOAT, main/macros.h).
+float intToFloat(GLint i) { return (2.0f * static_cast<float>(i) + 1.0f) * (1.0f / 4294967294.0f); }
+
+bool isLight(GLenum light) { return light >= GL_LIGHT0 && light < GL_LIGHT0 + kMaxLights; }
+
+bool equal4(const Vec4& a, const GLfloat* b) { return a[0] == b[0] && a[1] == b[1] && a[2] == b[2] && a[3] == b[3]; }
+
+// Valid GL 1.x capabilities that glff stores but does not act on yet; enabling one warns once.
+const std::map<GLenum, const char*>& storedOnlyCaps() {
+  static const std::map<GLenum, const char*> caps = {
+      {GL_ALPHA_TEST, "GL_ALPHA_TEST"},
+      {GL_AUTO_NORMAL, "GL_AUTO_NORMAL"},
+      {GL_BLEND, "GL_BLEND"},
+      {GL_CLIP_PLANE0, "GL_CLIP_PLANE0"},
+      {GL_CLIP_PLANE1, "GL_CLIP_PLANE1"},
+      {GL_CLIP_PLANE2, "GL_CLIP_PLANE2"},
+      {GL_CLIP_PLANE3, "GL_CLIP_PLANE3"},
+      {GL_CLIP_PLANE4, "GL_CLIP_PLANE4"},
+      {GL_CLIP_PLANE5, "GL_CLIP_PLANE5"},
+      {GL_COLOR_LOGIC_OP, "GL_COLOR_LOGIC_OP"},
+      {GL_COLOR_SUM, "GL_COLOR_SUM"},
+      {GL_FOG, "GL_FOG"},
+      {GL_INDEX_LOGIC_OP, "GL_INDEX_LOGIC_OP"},
+      {GL_LINE_SMOOTH, "GL_LINE_SMOOTH"},
+      {GL_LINE_STIPPLE, "GL_LINE_STIPPLE"},
+      {GL_MULTISAMPLE, "GL_MULTISAMPLE"},
+      {GL_POINT_SMOOTH, "GL_POINT_SMOOTH"},
+      {GL_POLYGON_OFFSET_FILL, "GL_POLYGON_OFFSET_FILL"},
+      {GL_POLYGON_OFFSET_LINE, "GL_POLYGON_OFFSET_LINE"},
+      {GL_POLYGON_OFFSET_POINT, "GL_POLYGON_OFFSET_POINT"},
+      {GL_POLYGON_SMOOTH, "GL_POLYGON_SMOOTH"},
+      {GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"},
+      {GL_SAMPLE_ALPHA_TO_COVERAGE, "GL_SAMPLE_ALPHA_TO_COVERAGE"},
+      {GL_SAMPLE_ALPHA_TO_ONE, "GL_SAMPLE_ALPHA_TO_ONE"},
+      {GL_SAMPLE_COVERAGE, "GL_SAMPLE_COVERAGE"},
+      {GL_STENCIL_TEST, "GL_STENCIL_TEST"},
+      {GL_TEXTURE_1D, "GL_TEXTURE_1D"},
+      {GL_TEXTURE_2D, "GL_TEXTURE_2D"},
+      {GL_TEXTURE_3D, "GL_TEXTURE_3D"},
+      {GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP"},
+      {GL_TEXTURE_GEN_S, "GL_TEXTURE_GEN_S"},
+      {GL_TEXTURE_GEN_T, "GL_TEXTURE_GEN_T"},
+      {GL_TEXTURE_GEN_R, "GL_TEXTURE_GEN_R"},
+      {GL_TEXTURE_GEN_Q, "GL_TEXTURE_GEN_Q"},
+      {GL_MAP1_VERTEX_3, "GL_MAP1_VERTEX_3"},
+      {GL_MAP2_VERTEX_3, "GL_MAP2_VERTEX_3"},
+  };
+  return caps;
+}
+
+// Returns nullptr for an invalid capability.
+bool* capability(ContextImpl& c, GLenum cap) {
+  Lighting& L = c.lighting;
+  if (isLight(cap)) return &L.lights[cap - GL_LIGHT0].enabled;
+  switch (cap) {
+    case GL_LIGHTING: return &L.enabled;
+    case GL_COLOR_MATERIAL: return &L.colorMaterialEnabled;
+    case GL_NORMALIZE: return &L.normalize;
+    case GL_RESCALE_NORMAL: return &L.rescaleNormal;
+    case GL_CULL_FACE: return &c.polygon.cullEnabled;
+    case GL_DEPTH_TEST: return &c.depth.test;
+    case GL_SCISSOR_TEST: return &c.scissor.enabled;
+    case GL_DITHER: return &c.dither;
+  }
+  if (storedOnlyCaps().count(cap)) return &c.storedCaps[cap];
+  return nullptr;
+}
+
+void setCapability(ContextImpl& c, GLenum cap, bool on) {
+  GLFF_OUTSIDE_BEGIN_END(c);
+  bool* p = capability(c, cap);
+  if (!p) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  if (*p == on) return;
+  c.flushVertices();
+  *p = on;
+  auto it = storedOnlyCaps().find(cap);
+  if (on && it != storedOnlyCaps().end()) {
+    std::string what = std::string("glEnable(") + it->second + ")";
+    warnUnimplemented(what.c_str());
+  }
+  // Enabling colour material copies the current colour at once (_mesa_set_enable).
+  if (cap == GL_COLOR_MATERIAL && on) c.updateColorMaterial();
+}
+
+// glLight*v after the integer or scalar forms converted their arguments (_mesa_Lightfv, do_light).
+void lightfv(ContextImpl& c, GLenum light, GLenum pname, const GLfloat* params) {
+  if (!isLight(light)) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  LightSource& l = c.lighting.lights[light - GL_LIGHT0];
+  Matrix& mv = c.modelview.top();
+  float temp[4];
+  switch (pname) {
+    case GL_AMBIENT:
+    case GL_DIFFUSE:
+    case GL_SPECULAR: {
+      Vec4& dst = pname == GL_AMBIENT ? l.ambient : pname == GL_DIFFUSE ? l.diffuse : l.specular;
+      if (equal4(dst, params)) return;
+      c.flushVertices();
+      std::copy(params, params + 4, dst.begin());
+      return;
+    }
+    case GL_POSITION:
+      // Stored in eye coordinates: transformed by the modelview current now (lecture: a light
+      // specified before the rotation stays fixed to the view, after it moves with the object).
+      transformPoint(temp, mv.m, params);
+      if (equal4(l.eyePosition, temp)) return;
+      c.flushVertices();
+      std::copy(temp, temp + 4, l.eyePosition.begin());
+      return;
+    case GL_SPOT_DIRECTION:
+      mv.analyse();  // _mesa_Lightfv analyses a dirty modelview first
+      transformDirection(temp, params, mv.m);
+      if (l.spotDirection[0] == temp[0] && l.spotDirection[1] == temp[1] && l.spotDirection[2] == temp[2]) return;
+      c.flushVertices();
+      std::copy(temp, temp + 3, l.spotDirection.begin());
+      return;
+    case GL_SPOT_EXPONENT:
+      if (params[0] < 0.0f || params[0] > 128.0f) {
+        c.setError(GL_INVALID_VALUE);
+        return;
+      }
+      if (l.spotExponent == params[0]) return;
+      c.flushVertices();
+      l.spotExponent = params[0];
+      return;
+    case GL_SPOT_CUTOFF:
+      if ((params[0] < 0.0f || params[0] > 90.0f) && params[0] != 180.0f) {
+        c.setError(GL_INVALID_VALUE);
+        return;
+      }
+      if (l.spotCutoff == params[0]) return;
+      c.flushVertices();
+      l.spotCutoff = params[0];
+      // do_light: cosf of the angle converted in double, clamped at 0.
+      l.cosCutoff = std::cos(static_cast<float>(l.spotCutoff * M_PI / 180.0));
+      if (l.cosCutoff < 0.0f) l.cosCutoff = 0.0f;
+      return;
+    case GL_CONSTANT_ATTENUATION:
+    case GL_LINEAR_ATTENUATION:
+    case GL_QUADRATIC_ATTENUATION: {
+      if (params[0] < 0.0f) {
+        c.setError(GL_INVALID_VALUE);
+        return;
+      }
+      float& dst = pname == GL_CONSTANT_ATTENUATION ? l.constantAttenuation
+                   : pname == GL_LINEAR_ATTENUATION ? l.linearAttenuation
+                                                    : l.quadraticAttenuation;
+      if (dst == params[0]) return;
+      c.flushVertices();
+      dst = params[0];
+      return;
+    }
+    default:
+      c.setError(GL_INVALID_ENUM);
+  }
+}
+
+void lightModelfv(ContextImpl& c, GLenum pname, const GLfloat* params) {
+  LightModel& m = c.lighting.model;
+  switch (pname) {
+    case GL_LIGHT_MODEL_AMBIENT:
+      if (equal4(m.ambient, params)) return;
+      c.flushVertices();
+      std::copy(params, params + 4, m.ambient.begin());
+      return;
+    case GL_LIGHT_MODEL_LOCAL_VIEWER:
+      if (m.localViewer == (params[0] != 0.0f)) return;
+      c.flushVertices();
+      m.localViewer = params[0] != 0.0f;
+      return;
+    case GL_LIGHT_MODEL_TWO_SIDE:
+      if (m.twoSide == (params[0] != 0.0f)) return;
+      c.flushVertices();
+      m.twoSide = params[0] != 0.0f;
+      return;
+    case GL_LIGHT_MODEL_COLOR_CONTROL: {
+      GLenum v;
+      if (params[0] == static_cast<GLfloat>(GL_SINGLE_COLOR)) v = GL_SINGLE_COLOR;
+      else if (params[0] == static_cast<GLfloat>(GL_SEPARATE_SPECULAR_COLOR)) v = GL_SEPARATE_SPECULAR_COLOR;
+      else {
+        c.setError(GL_INVALID_ENUM);
+        return;
+      }
+      if (m.colorControl == v) return;
+      c.flushVertices();
+      m.colorControl = v;
+      return;
+    }
+    default:
+      c.setError(GL_INVALID_ENUM);
+  }
+}
+
+// glMaterial (vbo_attrib_tmp.h Materialfv): allowed inside glBegin/glEnd; the attributes that
+// colour material tracks are not changed.
+void materialfv(ContextImpl& c, GLenum face, GLenum pname, const GLfloat* params) {
+  if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  unsigned bits = 0;
+  switch (pname) {
+    case GL_AMBIENT: bits = kMatAmbient; break;
+    case GL_DIFFUSE: bits = kMatDiffuse; break;
+    case GL_SPECULAR: bits = kMatSpecular; break;
+    case GL_EMISSION: bits = kMatEmission; break;
+    case GL_AMBIENT_AND_DIFFUSE: bits = kMatAmbient | kMatDiffuse; break;
+    case GL_SHININESS:
+      if (params[0] < 0.0f || params[0] > 128.0f) {
+        c.setError(GL_INVALID_VALUE);
+        return;
+      }
+      break;
+    case GL_COLOR_INDEXES: return;  // colour-index mode does not exist in an RGBA context
+    default:
+      c.setError(GL_INVALID_ENUM);
+      return;
+  }
+  if (c.insideBeginEnd) warnUnimplemented("glMaterial between glBegin and glEnd (applied to the whole batch)");
+  c.flushVertices();
+  const auto tracked = c.lighting.trackedMask();
+  for (int f = 0; f < 2; ++f) {
+    if ((f == 0 && face == GL_BACK) || (f == 1 && face == GL_FRONT)) continue;
+    Material& m = c.lighting.material[f];
+    const unsigned b = bits & ~tracked[f];
+    if (pname == GL_SHININESS) m.shininess = params[0];
+    if (b & kMatAmbient) std::copy(params, params + 4, m.ambient.begin());
+    if (b & kMatDiffuse) std::copy(params, params + 4, m.diffuse.begin());
+    if (b & kMatSpecular) std::copy(params, params + 4, m.specular.begin());
+    if (b & kMatEmission) std::copy(params, params + 4, m.emission.begin());
+  }
+}
+
+bool isColorParam(GLenum pname) {
+  return pname == GL_AMBIENT || pname == GL_DIFFUSE || pname == GL_SPECULAR || pname == GL_EMISSION ||
+         pname == GL_AMBIENT_AND_DIFFUSE;
+}
+
+}  // namespace
+
+// --- Enables ---
+
+void Context::Enable(GLenum cap) { setCapability(*impl_, cap, true); }
+void Context::Disable(GLenum cap) { setCapability(*impl_, cap, false); }
+GLboolean Context::IsEnabled(GLenum cap) {
+  ContextImpl& c = *impl_;
+  if (c.insideBeginEnd) {
+    c.setError(GL_INVALID_OPERATION);
+    return GL_FALSE;
+  }
+  bool* p = capability(c, cap);
+  if (!p) {
+    c.setError(GL_INVALID_ENUM);
+    return GL_FALSE;
+  }
+  return *p ? GL_TRUE : GL_FALSE;
+}
+
+// --- Lights ---
+
+void Context::Lightfv(GLenum light, GLenum pname, const GLfloat* params) {
+  GLFF_OUTSIDE_BEGIN_END(*impl_);
+  if (!params) return;
+  lightfv(*impl_, light, pname, params);
+}
+void Context::Lightf(GLenum light, GLenum pname, GLfloat param) {
+  GLFF_OUTSIDE_BEGIN_END(*impl_);
+  const GLfloat p[4] = {param, 0, 0, 0};
+  lightfv(*impl_, light, pname, p);
+}
+void Context::Lightiv(GLenum light, GLenum pname, const GLint* params) {
+  GLFF_OUTSIDE_BEGIN_END(*impl_);
+  if (!params) return;
+  GLfloat p[4] = {0, 0, 0, 0};
+  switch (pname) {
+    case GL_AMBIENT:
+    case GL_DIFFUSE:
+    case GL_SPECULAR:
+      for (int i = 0; i < 4; ++i) p[i] = intToFloat(params[i]);
+      break;
+    case GL_POSITION:
+      for (int i = 0; i < 4; ++i) p[i] = static_cast<GLfloat>(params[i]);
+      break;
+    case GL_SPOT_DIRECTION:
+      for (int i = 0; i < 3; ++i) p[i] = static_cast<GLfloat>(params[i]);
+      break;
+    default:
+      p[0] = static_cast<GLfloat>(params[0]);
+  }
+  lightfv(*impl_, light, pname, p);
+}
+void Context::Lighti(GLenum light, GLenum pname, GLint param) {
+  const GLint p[4] = {param, 0, 0, 0};
+  Lightiv(light, pname, p);
+}
+
+void Context::LightModelfv(GLenum pname, const GLfloat* params) {
+  GLFF_OUTSIDE_BEGIN_END(*impl_);
+  if (!params) return;
+  lightModelfv(*impl_, pname, params);
+}
+void Context::LightModelf(GLenum pname, GLfloat param) {
+  const GLfloat p[4] = {param, 0, 0, 0};
+  LightModelfv(pname, p);
+}
+void Context::LightModeliv(GLenum pname, const GLint* params) {
+  GLFF_OUTSIDE_BEGIN_END(*impl_);
+  if (!params) return;
+  GLfloat p[4] = {0, 0, 0, 0};
+  if (pname == GL_LIGHT_MODEL_AMBIENT) {
+    for (int i = 0; i < 4; ++i) p[i] = intToFloat(params[i]);
+  } else {
+    p[0] = static_cast<GLfloat>(params[0]);
+  }
+  lightModelfv(*impl_, pname, p);
+}
+void Context::LightModeli(GLenum pname, GLint param) {
+  const GLint p[4] = {param, 0, 0, 0};
+  LightModeliv(pname, p);
+}
+
+// --- Materials ---
+
+void Context::Materialfv(GLenum face, GLenum pname, const GLfloat* params) {
+  if (!params) return;
+  materialfv(*impl_, face, pname, params);
+}
+void Context::Materialf(GLenum face, GLenum pname, GLfloat param) {
+  const GLfloat p[4] = {param, 0, 0, 0};
+  materialfv(*impl_, face, pname, p);
+}
+void Context::Materialiv(GLenum face, GLenum pname, const GLint* params) {
+  if (!params) return;
+  GLfloat p[4] = {0, 0, 0, 0};
+  if (isColorParam(pname)) {
+    for (int i = 0; i < 4; ++i) p[i] = intToFloat(params[i]);
+  } else if (pname == GL_COLOR_INDEXES) {
+    for (int i = 0; i < 3; ++i) p[i] = static_cast<GLfloat>(params[i]);
+  } else {
+    p[0] = static_cast<GLfloat>(params[0]);
+  }
+  materialfv(*impl_, face, pname, p);
+}
+void Context::Materiali(GLenum face, GLenum pname, GLint param) {
+  const GLint p[4] = {param, 0, 0, 0};
+  Materialiv(face, pname, p);
+}
+
+void Context::ColorMaterial(GLenum face, GLenum mode) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  if (mode != GL_EMISSION && mode != GL_AMBIENT && mode != GL_DIFFUSE && mode != GL_SPECULAR &&
+      mode != GL_AMBIENT_AND_DIFFUSE) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  if (c.lighting.colorMaterialFace == face && c.lighting.colorMaterialMode == mode) return;
+  c.flushVertices();
+  c.lighting.colorMaterialFace = face;
+  c.lighting.colorMaterialMode = mode;
+  if (c.lighting.colorMaterialEnabled) c.updateColorMaterial();
+}
+
+void Context::GetLightfv(GLenum light, GLenum pname, GLfloat* params) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (!isLight(light) || !params) {
+    if (!isLight(light)) c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  const LightSource& l = c.lighting.lights[light - GL_LIGHT0];
+  switch (pname) {
+    case GL_AMBIENT: std::copy(l.ambient.begin(), l.ambient.end(), params); break;
+    case GL_DIFFUSE: std::copy(l.diffuse.begin(), l.diffuse.end(), params); break;
+    case GL_SPECULAR: std::copy(l.specular.begin(), l.specular.end(), params); break;
+    case GL_POSITION: std::copy(l.eyePosition.begin(), l.eyePosition.end(), params); break;
+    case GL_SPOT_DIRECTION: std::copy(l.spotDirection.begin(), l.spotDirection.end(), params); break;
+    case GL_SPOT_EXPONENT: params[0] = l.spotExponent; break;
+    case GL_SPOT_CUTOFF: params[0] = l.spotCutoff; break;
+    case GL_CONSTANT_ATTENUATION: params[0] = l.constantAttenuation; break;
+    case GL_LINEAR_ATTENUATION: params[0] = l.linearAttenuation; break;
+    case GL_QUADRATIC_ATTENUATION: params[0] = l.quadraticAttenuation; break;
+    default: c.setError(GL_INVALID_ENUM);
+  }
+}
+
+void Context::GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (face != GL_FRONT && face != GL_BACK) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  if (!params) return;
+  const Material& m = c.lighting.material[face == GL_BACK ? 1 : 0];
+  switch (pname) {
+    case GL_AMBIENT: std::copy(m.ambient.begin(), m.ambient.end(), params); break;
+    case GL_DIFFUSE: std::copy(m.diffuse.begin(), m.diffuse.end(), params); break;
+    case GL_SPECULAR: std::copy(m.specular.begin(), m.specular.end(), params); break;
+    case GL_EMISSION: std::copy(m.emission.begin(), m.emission.end(), params); break;
+    case GL_SHININESS: params[0] = m.shininess; break;
+    default: c.setError(GL_INVALID_ENUM);
+  }
+}
+
+// --- Rasterization state ---
+
+void Context::ShadeModel(GLenum mode) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (mode != GL_FLAT && mode != GL_SMOOTH) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  if (c.lighting.shadeModel == mode) return;
+  c.flushVertices();
+  c.lighting.shadeModel = mode;
+}
+
+void Context::CullFace(GLenum mode) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  if (c.polygon.cullFace == mode) return;
+  c.flushVertices();
+  c.polygon.cullFace = mode;
+}
+
+void Context::FrontFace(GLenum mode) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (mode != GL_CW && mode != GL_CCW) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  if (c.polygon.frontFace == mode) return;
+  c.flushVertices();
+  c.polygon.frontFace = mode;
+}
+
+void Context::DepthFunc(GLenum func) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (func < GL_NEVER || func > GL_ALWAYS) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  if (c.depth.func == func) return;
+  c.flushVertices();
+  c.depth.func = func;
+}
+
+void Context::DepthMask(GLboolean flag) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (c.depth.writeMask == (flag != GL_FALSE)) return;
+  c.flushVertices();
+  c.depth.writeMask = flag != GL_FALSE;
+}
+
+void Context::ClearDepth(GLclampd depth) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.depth.clear = std::clamp(depth, 0.0, 1.0);
+}
+
+void Context::ClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.clearColor = {r, g, b, a};
+}
+
+void Context::Clear(GLbitfield mask) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (mask & ~static_cast<GLbitfield>(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT |
+                                      GL_ACCUM_BUFFER_BIT)) {
+    c.setError(GL_INVALID_VALUE);
+    return;
+  }
+  c.flushVertices();
+  Framebuffer& fb = c.fb;
+  int x0 = 0, y0 = 0, x1 = fb.width, y1 = fb.height;
+  if (c.scissor.enabled) {
+    x0 = std::max(x0, c.scissor.x);
+    x1 = std::min(x1, c.scissor.x + c.scissor.width);
+    y0 = std::max(y0, fb.height - (c.scissor.y + c.scissor.height));
+    y1 = std::min(y1, fb.height - c.scissor.y);
+  }
+  if (x0 >= x1 || y0 >= y1) return;
+  if (mask & GL_COLOR_BUFFER_BIT) {
+    if (fb.storage == ColorStorage::Unorm8) {
+      uint8_t px[4];
+      for (int i = 0; i < 4; ++i) px[i] = mesa::clearColorUnorm8(c.clearColor[i]);
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x) std::copy(px, px + 4, &fb.color8[(static_cast<size_t>(y) * fb.width + x) * 4]);
+    } else {
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+          std::copy(c.clearColor.begin(), c.clearColor.end(), &fb.colorF[(static_cast<size_t>(y) * fb.width + x) * 4]);
+    }
+  }
+  if ((mask & GL_DEPTH_BUFFER_BIT) && fb.hasDepth() && c.depth.writeMask) {
+    const uint32_t z = fb.depthBits == 16 ? mesa::clearDepthZ16(c.depth.clear) : mesa::clearDepthZ24(c.depth.clear);
+    for (int y = y0; y < y1; ++y) std::fill_n(&fb.depth[static_cast<size_t>(y) * fb.width + x0], x1 - x0, z);
+  }
+}
+
+void Context::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (width < 0 || height < 0) {
+    c.setError(GL_INVALID_VALUE);
+    return;
+  }
+  c.flushVertices();
+  // Mesa clamps to MAX_VIEWPORT_DIMS (16384 for llvmpipe).
+  c.viewport.x = x;
+  c.viewport.y = y;
+  c.viewport.width = std::min<GLsizei>(width, 16384);
+  c.viewport.height = std::min<GLsizei>(height, 16384);
+}
+
+void Context::DepthRange(GLclampd nearVal, GLclampd farVal) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.flushVertices();
+  c.viewport.nearVal = std::clamp(nearVal, 0.0, 1.0);
+  c.viewport.farVal = std::clamp(farVal, 0.0, 1.0);
+}
+
+void Context::Scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (width < 0 || height < 0) {
+    c.setError(GL_INVALID_VALUE);
+    return;
+  }
+  c.flushVertices();
+  c.scissor.x = x;
+  c.scissor.y = y;
+  c.scissor.width = width;
+  c.scissor.height = height;
+}
+
+void Context::PointSize(GLfloat size) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (!(size > 0.0f)) {
+    c.setError(GL_INVALID_VALUE);
+    return;
+  }
+  c.flushVertices();
+  c.pointSize = size;
+}
+
+void Context::LineWidth(GLfloat width) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (!(width > 0.0f)) {
+    c.setError(GL_INVALID_VALUE);
+    return;
+  }
+  c.flushVertices();
+  c.lineWidth = width;
+}
+
+void Context::Hint(GLenum target, GLenum mode) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  switch (target) {
+    case GL_PERSPECTIVE_CORRECTION_HINT:  // ignored by llvmpipe as well
+    case GL_POINT_SMOOTH_HINT:
+    case GL_LINE_SMOOTH_HINT:
+    case GL_POLYGON_SMOOTH_HINT:
+    case GL_FOG_HINT:
+    case GL_GENERATE_MIPMAP_HINT:
+    case GL_TEXTURE_COMPRESSION_HINT:
+      return;
+    default:
+      c.setError(GL_INVALID_ENUM);
+  }
+}
+
+// --- Errors and synchronisation ---
+
+GLenum Context::GetError() {
+  ContextImpl& c = *impl_;
+  if (c.insideBeginEnd) {
+    c.setError(GL_INVALID_OPERATION);
+    return 0;  // Mesa returns 0 here (ASSERT_OUTSIDE_BEGIN_END_WITH_RETVAL)
+  }
+  const GLenum e = c.error;
+  c.error = GL_NO_ERROR;
+  return e;
+}
+
+void Context::Flush() {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.flushVertices();
+  if (c.onFlush) c.onFlush();
+}
+
+void Context::Finish() {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.flushVertices();
+  if (c.onFlush) c.onFlush();
+}
+
+const GLubyte* Context::GetString(GLenum name) {
+  ContextImpl& c = *impl_;
+  if (c.insideBeginEnd) {
+    c.setError(GL_INVALID_OPERATION);
+    return nullptr;
+  }
+  static const std::string renderer = std::string("glff ") + version() + " (software fixed-function pipeline)";
+  static const std::string versionString = std::string("1.5 glff ") + version();
+  switch (name) {
+    case GL_VENDOR: return reinterpret_cast<const GLubyte*>("glff");
+    case GL_RENDERER: return reinterpret_cast<const GLubyte*>(renderer.c_str());
+    case GL_VERSION: return reinterpret_cast<const GLubyte*>(versionString.c_str());
+    case GL_EXTENSIONS:
+      return reinterpret_cast<const GLubyte*>("GL_EXT_rescale_normal GL_EXT_separate_specular_color");
+    default:
+      c.setError(GL_INVALID_ENUM);
+      return nullptr;
+  }
+}
+
+std::string enumName(GLenum e) {
+  static const std::map<GLenum, const char*> names = [] {
+    std::map<GLenum, const char*> m;
+#define GLFF_ENUM(name, value) m.emplace(static_cast<GLenum>(value), #name);
+#include <glff/gl_enums.def>
+#undef GLFF_ENUM
+    return m;
+  }();
+  auto it = names.find(e);
+  if (it != names.end()) return it->second;
+  char buf[16];
+  std::snprintf(buf, sizeof buf, "0x%04X", e);
+  return buf;
+}
+
+}  // namespace glff

@@ -1,0 +1,20 @@
+#pragma once
+
+#include <cstdint>
+
+#include "pipeline.h"
+
+namespace glff {
+
+constexpr int kMaxClipVertices = 16;  // 3 + one per plane, with room to spare
+
+struct ClipWindow {
+  float scale[3], translate[3];
+};
+
+// Clips triangle (v0, v1, v2) against the planes whose bits are set in `planes` (clip-mask bit
+// order). Writes the clipped polygon to `out` and returns its vertex count (0: nothing left).
+int clipTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2, uint32_t planes,
+                 const ClipWindow& w, ClipVertex* out);
+
+}  // namespace glff

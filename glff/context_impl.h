@@ -1,0 +1,71 @@
+// What a glff::Context holds: the GL state, the framebuffer and the pending vertex batch.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <functional>
+#include <map>
+#include <string>
+#include <vector>
+
+#include <glff/context.h>
+
+#include "framebuffer.h"
+#include "state.h"
+
+namespace glff {
+
+struct ContextImpl {
+  // --- GL state ---
+  Lighting lighting;
+  Viewport viewport;
+  Polygon polygon;
+  DepthState depth;
+  Scissor scissor;
+  Current current;
+  Vec4 clearColor{0, 0, 0, 0};
+  bool dither = true;  // stored for glIsEnabled; neither llvmpipe nor softpipe dithers
+  float pointSize = 1.0f;
+  float lineWidth = 1.0f;
+  std::map<GLenum, bool> storedCaps;  // valid capabilities glff records but does not act on yet
+
+  GLenum matrixMode = GL_MODELVIEW;
+  MatrixStack modelview, projection, texture;
+  MatrixStack& currentStack();
+
+  // --- Errors (GL 1.5 section 2.5: the first error sticks until glGetError reads it) ---
+  GLenum error = GL_NO_ERROR;
+  void setError(GLenum e) {
+    if (error == GL_NO_ERROR) error = e;
+  }
+
+  // --- Immediate mode ---
+  bool insideBeginEnd = false;
+  GLenum beginMode = 0;
+  VertexBatch batch;
+  // Set when a state call or a vertex format change ends Mesa's draw merging (vbo_merge_draws).
+  bool mergeable = false;
+  // Attributes sent between glBegin and glEnd since the last flush: Mesa's vertex format.
+  unsigned perVertexAttribs = 0;
+
+  // --- Framebuffer ---
+  Framebuffer fb;
+  ContextConfig config;
+  bool viewportInitialised = false;
+  std::function<void()> onFlush;
+
+  // Draws what is pending. Every call that changes state which drawing reads calls it first, as
+  // Mesa's FLUSH_VERTICES does.
+  void flushVertices();
+  // The current colour changed: with GL_COLOR_MATERIAL on, the tracked material follows it
+  // (GL 1.5 section 2.14.3; Mesa _mesa_update_color_material).
+  void updateColorMaterial();
+
+  std::string to_string() const;
+};
+
+// A GL enum's name, for messages ("GL_LIGHT0"); hex when unknown.
+std::string enumName(GLenum e);
+
+
+}  // namespace glff

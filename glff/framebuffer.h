@@ -1,0 +1,25 @@
+// The colour and depth buffers, stored top row first like llvmpipe's resources (gallium y down).
+#pragma once
+
+#include <glff/context.h>
+
+#include <cstdint>
+#include <vector>
+
+namespace glff {
+
+struct Framebuffer {
+  int width = 0;
+  int height = 0;
+  ColorStorage storage = ColorStorage::Unorm8;
+  std::vector<uint8_t> color8;    // RGBA, 4 bytes a pixel (Unorm8)
+  std::vector<float> colorF;      // RGBA, 4 floats a pixel (Float)
+  std::vector<uint32_t> depth;    // Z in the low depthBits bits
+  int depthBits = 24;
+
+  void allocate(int w, int h, ColorStorage s, int zbits);
+  bool hasDepth() const { return depthBits > 0 && !depth.empty(); }
+  uint32_t depthMax() const { return depthBits == 16 ? 0xffffu : 0xffffffu; }
+};
+
+}  // namespace glff

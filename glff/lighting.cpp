@@ -1,0 +1,238 @@
+// Lighting stage: the GL 1.5 lighting equation (section 2.14.1) per vertex,
+//
+//   c = e_cm + a_cm*a_cs + sum_i att_i * spot_i * (a_cm*a_cli + (n.VP_i) d_cm*d_cli
+//                                                  + f_i (n.h_i)^s_rm s_cm*s_cli)
+//
+// evaluated in the order and with the arithmetic of the vertex program Mesa builds for it
+// (ffvertex_prog.c build_lighting, calculate_light_attenuation; prog_to_nir.c ptn_lit) as llvmpipe
+// runs it. Note that GL's specular term uses the half vector h = VP + (0,0,1) (or VP - eye with a
+// local viewer), not the reflection vector r of the Phong model.
+//
+// One kernel, two ways to run it: lightKernel<StaticKey<...>> is specialised on the lighting key
+// (the compiler drops what the state does not ask for); lightKernel<RuntimeKey> is the general path
+// that reads the same flags at run time. Both execute the same operations, so they give the same
+// bits; tests/lighting_test.cpp checks that for every key.
+#include <cmath>
+
+#include "mesa_rules.h"
+#include "pipeline.h"
+
+namespace glff {
+
+namespace {
+
+struct RuntimeKey {
+  bool twoSide, separate, localViewer, shininessZero, tracked;
+  explicit RuntimeKey(const LightingKey& k)
+      : twoSide(k.twoSide),
+        separate(k.separateSpecular),
+        localViewer(k.localViewer),
+        shininessZero(k.shininessZero),
+        tracked(k.tracked[0] != 0 || k.tracked[1] != 0) {}
+};
+
+template <bool TwoSide, bool Separate, bool LocalViewer, bool ShininessZero, bool Tracked>
+struct StaticKey {
+  static constexpr bool twoSide = TwoSide, separate = Separate, localViewer = LocalViewer,
+                        shininessZero = ShininessZero, tracked = Tracked;
+  explicit StaticKey(const LightingKey&) {}
+};
+
+// max(x, 0) as NIR fmax: NaN gives 0.
+inline float max0(float x) { return x > 0.0f ? x : 0.0f; }
+
+// The LIT instruction (ptn_lit): (1, max(d.x,0), d.x <= 0 ? 0 : pow(max(d.y,0), clamp(d.w)), 1).
+inline float litSpecular(float nL, float nH, float shininess) {
+  if (0.0f >= nL) return 0.0f;
+  float s = shininess;
+  s = s < -128.0f ? -128.0f : (s > 128.0f ? 128.0f : s);
+  return mesa::pow(max0(nH), s);
+}
+
+template <class K>
+void lightKernel(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
+  const K k(ds.key);
+  const size_t n = in.size();
+  const int faces = k.twoSide ? 2 : 1;
+  const auto& tracked = ds.key.tracked;
+
+  for (size_t v = 0; v < n; ++v) {
+    const float N[3] = {out.nrm[0][v], out.nrm[1][v], out.nrm[2][v]};
+    float V[3] = {0, 0, 0};
+    if (ds.key.needVertexPosition) {
+      V[0] = out.pos[0][v];
+      V[1] = out.pos[1][v];
+      V[2] = out.pos[2][v];
+    }
+    const float vc[4] = {in.r[v], in.g[v], in.b[v], in.a[v]};
+
+    // Scene colour per face (get_scenecolor): a constant, or lm_ambient*a_cm + e_cm per vertex
+    // when colour material feeds the ambient, diffuse or emission.
+    float col[2][3], alpha[2], colS[2][3] = {{0, 0, 0}, {0, 0, 0}};
+    for (int f = 0; f < faces; ++f) {
+      const unsigned t = k.tracked ? tracked[f] : 0u;
+      if (t & (kMatAmbient | kMatDiffuse | kMatEmission)) {
+        const float* amb = (t & kMatAmbient) ? vc : ds.materialAmbient[f];
+        const float* emi = (t & kMatEmission) ? vc : ds.emission[f];
+        for (int c = 0; c < 3; ++c) col[f][c] = mesa::mad(ds.lightModelAmbient[c], amb[c], emi[c]);
+        alpha[f] = (t & kMatDiffuse) ? vc[3] : ds.sceneColor[f][3];
+      } else {
+        for (int c = 0; c < 3; ++c) col[f][c] = ds.sceneColor[f][c];
+        alpha[f] = ds.sceneColor[f][3];
+      }
+    }
+
+    // The normalised eye vector for a local viewer, once per vertex.
+    float eyeHat[3] = {0, 0, 0};
+    if (k.localViewer && !k.shininessZero) {
+      const float s = mesa::rsq(mesa::dp3(V, V));
+      for (int c = 0; c < 3; ++c) eyeHat[c] = V[c] * s;
+    }
+
+    for (int li = 0; li < ds.key.lightCount; ++li) {
+      const LightDerived& L = ds.lights[li];
+      // VP_pli: unit vector from the vertex to the light.
+      float VP[3], d2 = 0, rs = 0;
+      if (L.positional) {
+        for (int c = 0; c < 3; ++c) VP[c] = L.P[c] - V[c];
+        d2 = mesa::dp3(VP, VP);
+        rs = mesa::rsq(d2);
+        for (float& c : VP) c *= rs;
+      } else {
+        for (int c = 0; c < 3; ++c) VP[c] = L.VPinf[c];
+      }
+      // h_i, always normalised.
+      float H[3] = {0, 0, 0};
+      if (!k.shininessZero) {
+        if (k.localViewer) {
+          for (int c = 0; c < 3; ++c) H[c] = VP[c] - eyeHat[c];
+          const float s = mesa::rsq(mesa::dp3(H, H));
+          for (float& c : H) c *= s;
+        } else if (!L.positional) {
+          for (int c = 0; c < 3; ++c) H[c] = L.Hinf[c];
+        } else {
+          H[0] = VP[0];
+          H[1] = VP[1];
+          H[2] = VP[2] + 1.0f;
+          const float s = mesa::rsq(mesa::dp3(H, H));
+          for (float& c : H) c *= s;
+        }
+      }
+      const float nL = mesa::dp3(N, VP);
+      const float nH = k.shininessZero ? nL : mesa::dp3(N, H);
+
+      // Attenuation (calculate_light_attenuation): spot factor, then 1/(k0 + k1 d + k2 d^2).
+      bool hasAtt = false;
+      float att = 1.0f;
+      float spotAtt = 0.0f;
+      if (L.spot) {
+        const float negVP[3] = {-VP[0], -VP[1], -VP[2]};
+        const float spot = mesa::dp3(negVP, L.spotDir);
+        const float inside = L.cosCutoff < spot ? 1.0f : 0.0f;  // strict, as nir_slt
+        spotAtt = inside * mesa::pow(std::fabs(spot), L.spotExponent);
+        att = spotAtt;
+        hasAtt = true;
+      }
+      if (L.attenuated) {
+        // After NIR's rewrites frcp(frsq a) -> fsqrt a and fsqrt a * fsqrt a -> |a|, the distance
+        // vector (1, d, d^2) is (rs*d, d, |d2|), dotted with (k0, k1, k2) from the last component.
+        const float d = std::sqrt(std::fabs(d2));
+        const float dist[3] = {rs * d, d, std::fabs(d2)};
+        const float distAtt = 1.0f / mesa::dp3(L.k, dist);
+        att = L.spot ? distAtt * spotAtt : distAtt;
+        hasAtt = true;
+      }
+
+      for (int f = 0; f < faces; ++f) {
+        // The back face lights the negated normal: dots = -(n.VP, n.h), the back shininess.
+        const float dx = f ? -nL : nL;
+        const float dy = f ? -nH : nH;
+        const unsigned t = k.tracked ? tracked[f] : 0u;
+        float amb[3], dif[3], spe[3];
+        for (int c = 0; c < 3; ++c) {
+          amb[c] = (t & kMatAmbient) ? L.ambient[c] * vc[c] : L.prodAmbient[f][c];
+          dif[c] = (t & kMatDiffuse) ? L.diffuse[c] * vc[c] : L.prodDiffuse[f][c];
+          spe[c] = (t & kMatSpecular) ? L.specular[c] * vc[c] : L.prodSpecular[f][c];
+        }
+        float lx, ly, lz;
+        if (hasAtt) {
+          // Real LIT even with shininess 0: the exponent is then n.VP itself (a Mesa quirk:
+          // dots are all n.VP when material_shininess_is_zero).
+          const float shin = k.shininessZero ? dx : ds.shininess[f];
+          lx = att;
+          ly = max0(dx) * att;
+          lz = litSpecular(dx, dy, shin) * att;
+          for (int c = 0; c < 3; ++c) col[f][c] = mesa::mad(lx, amb[c], col[f][c]);
+        } else {
+          if (k.shininessZero) {
+            // emit_degenerate_lit: (n.VP)^0 is 1 where the light reaches the surface.
+            ly = max0(dx);
+            lz = 0.0f < dx ? 1.0f : 0.0f;
+          } else {
+            ly = max0(dx);
+            lz = litSpecular(dx, dy, ds.shininess[f]);
+          }
+          for (int c = 0; c < 3; ++c) col[f][c] = amb[c] + col[f][c];
+        }
+        for (int c = 0; c < 3; ++c) col[f][c] = mesa::mad(ly, dif[c], col[f][c]);
+        if (k.separate) {
+          for (int c = 0; c < 3; ++c) colS[f][c] = mesa::mad(lz, spe[c], colS[f][c]);
+        } else {
+          for (int c = 0; c < 3; ++c) col[f][c] = mesa::mad(lz, spe[c], col[f][c]);
+        }
+      }
+    }
+
+    for (int f = 0; f < faces; ++f) {
+      auto& prim = out.color[f ? kBackPrimary : kFrontPrimary];
+      for (int c = 0; c < 3; ++c) prim[c][v] = col[f][c];
+      prim[3][v] = alpha[f];
+      if (k.separate) {
+        auto& sec = out.color[f ? kBackSecondary : kFrontSecondary];
+        for (int c = 0; c < 3; ++c) sec[c][v] = colS[f][c];
+        sec[3][v] = 1.0f;
+      }
+    }
+  }
+}
+
+using Kernel = void (*)(const DerivedState&, const VertexBatch&, VertexOutputs&);
+
+template <int Bits>
+constexpr Kernel kernelFor() {
+  return &lightKernel<StaticKey<(Bits & 1) != 0, (Bits & 2) != 0, (Bits & 4) != 0, (Bits & 8) != 0,
+                                (Bits & 16) != 0>>;
+}
+
+template <int... I>
+constexpr std::array<Kernel, sizeof...(I)> kernelTable(std::integer_sequence<int, I...>) {
+  return {kernelFor<I>()...};
+}
+
+constexpr auto kKernels = kernelTable(std::make_integer_sequence<int, 32>{});
+
+}  // namespace
+
+void lightVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
+  const RuntimeKey k(ds.key);
+  const int bits = (k.twoSide ? 1 : 0) | (k.separate ? 2 : 0) | (k.localViewer ? 4 : 0) |
+                   (k.shininessZero ? 8 : 0) | (k.tracked ? 16 : 0);
+  kKernels[bits](ds, in, out);
+}
+
+void lightVerticesGeneral(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
+  lightKernel<RuntimeKey>(ds, in, out);
+}
+
+void clampColors(const DerivedState& ds, VertexOutputs& out, size_t n) {
+  // do_clamp_vertex_color (draw_llvm.c): every colour output to [0,1] after the vertex shader.
+  const bool back = ds.key.enabled && ds.key.twoSide;
+  const bool secondary = ds.colorSum;
+  for (int slot = 0; slot < 4; ++slot) {
+    if ((slot >= kBackPrimary && !back) || ((slot & 1) && !secondary)) continue;
+    for (auto& ch : out.color[slot])
+      for (size_t i = 0; i < n; ++i) ch[i] = mesa::clamp01(ch[i]);
+  }
+}
+
+}  // namespace glff

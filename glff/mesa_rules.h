@@ -1,0 +1,164 @@
+// Every numeric choice glff makes "to match Mesa" lives here, each beside the Mesa 22.3 function
+// (llvmpipe driver) it mirrors. The stages call these helpers instead of writing the arithmetic
+// themselves, so that order of operations, rounding and fusing are decided in one file.
+//
+// Build flags matter: -ffp-contract=off (CMakeLists.txt) keeps a*b+c as two roundings wherever
+// Mesa rounds twice; fused operations are spelled out with fmuladd() below.
+#pragma once
+
+#include <cmath>
+#include <cstdint>
+#include <cstring>
+
+#if defined(__x86_64__) || defined(__i386__)
+#include <immintrin.h>
+#endif
+
+namespace glff::mesa {
+
+// --- Floating-point environment ------------------------------------------------------------------
+
+// gallivm emits llvm.fmuladd for the viewport transform, attribute interpolation and the pow
+// polynomials; LLVM fuses it where the CPU has FMA (lp_bld_misc.cpp passes +fma from util_cpu_caps).
+// glff decides once per process, like llvmpipe does.
+bool hostHasFma();
+
+inline float fmuladd(float a, float b, float c) {
+  return hostHasFma() ? std::fma(a, b, c) : a * b + c;
+}
+
+// Round to nearest even, as cvtps2dq in the default MXCSR; out-of-range and NaN give INT_MIN,
+// the x86 "integer indefinite" (llvmpipe snaps with it: calc_fixed_position, lp_setup_tri.c).
+inline int32_t iroundEven(float x) {
+#if defined(__SSE2__)
+  return _mm_cvtss_si32(_mm_set_ss(x));
+#else
+  if (!(x >= -2147483648.0f && x < 2147483648.0f)) return INT32_MIN;
+  return static_cast<int32_t>(std::nearbyint(x));
+#endif
+}
+
+// util_iround (u_math.h) on x86-64: ties away from zero after a float add. Lines and points snap
+// with it.
+inline int32_t iroundAway(float x) {
+  return x >= 0.0f ? static_cast<int32_t>(x + 0.5f) : static_cast<int32_t>(x - 0.5f);
+}
+
+// --- Vertex program arithmetic (ffvertex_prog.c through prog_to_nir and gallivm) ------------------
+
+// Mesa IR MAD becomes fadd(fmul()) and llvmpipe lowers ffma: two roundings (prog_to_nir.c).
+inline float mad(float a, float b, float c) { return a * b + c; }
+
+// nir_lower_alu_to_scalar sums dot products from the last component (lower_reduction).
+inline float dp3(const float* a, const float* b) { return (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0]; }
+inline float dp3(float ax, float ay, float az, float bx, float by, float bz) {
+  return (az * bz + ay * by) + ax * bx;
+}
+
+// RSQ: 1/sqrt(|x|) with a correctly rounded sqrt and an IEEE divide (lp_build_rsqrt; the
+// rsqrtps+Newton path is disabled in 22.3).
+inline float rsq(float x) { return 1.0f / std::sqrt(std::fabs(x)); }
+
+// lp_build_pow: pow(x, y) = x == 0 ? 0 : exp2(log2(x) * y), with llvmpipe's polynomial log2 and
+// exp2 (lp_build_log2_approx, lp_build_exp2). pow(0, 0) is 0, not 1.
+float pow(float x, float y);
+float log2Approx(float x);
+float exp2Approx(float x);
+
+// Vertex colour clamp in the draw module (do_clamp_vertex_color, draw_llvm.c): NaN becomes 0.
+inline float clamp01(float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; }
+
+// --- C-side constants (main/light.c, program/prog_statevars.c; Debian amd64 C has no FMA) --------
+
+// NORMALIZE_3FV (main/macros.h): (x*x + y*y) + z*z, then 1.0f/sqrtf, skipped for zero length.
+inline void normalize3fv(float* v) {
+  float len = (v[0] * v[0] + v[1] * v[1]) + v[2] * v[2];
+  if (len != 0.0f) {
+    len = 1.0f / std::sqrt(len);
+    v[0] *= len;
+    v[1] *= len;
+    v[2] *= len;
+  }
+}
+
+// --- Rasterization (llvmpipe) --------------------------------------------------------------------
+
+constexpr int kSubpixelBits = 8;  // FIXED_ORDER (lp_rast.h)
+constexpr int kFixedOne = 1 << kSubpixelBits;
+
+// Triangle vertex snapping: ((xw - 0.5) * 256) rounded to even, gallium window coordinates
+// (calc_fixed_position, lp_setup_tri.c; st sets half_pixel_center).
+inline int32_t snapTriangle(float w) { return iroundEven((w - 0.5f) * 256.0f); }
+
+// Float -> unorm8 colour output: min(x, 1), * 255, round to even, saturate (lp_build_conv).
+inline uint8_t floatToUnorm8(float x) {
+  if (!(x > 0.0f)) return 0;
+  if (x >= 1.0f) return 255;
+  return static_cast<uint8_t>(iroundEven(x * 255.0f));
+}
+
+// Z24: clamp to [0,1] then RNE(z * 16777215.0f) (lp_build_depth_clamp,
+// lp_build_clamped_float_to_unsigned_norm).
+inline uint32_t floatToZ24(float z) {
+  if (!(z > 0.0f)) z = 0.0f;
+  if (z > 1.0f) z = 1.0f;
+  return static_cast<uint32_t>(iroundEven(z * 16777215.0f));
+}
+inline uint32_t floatToZ16(float z) {
+  if (!(z > 0.0f)) z = 0.0f;
+  if (z > 1.0f) z = 1.0f;
+  return static_cast<uint32_t>(iroundEven(z * 65535.0f));
+}
+
+// glClear's depth value: util_pack_z (u_pack_color.h) in double, truncated, 1.0 exact.
+inline uint32_t clearDepthZ24(double z) {
+  if (z >= 1.0) return 0xffffff;
+  if (!(z > 0.0)) return 0;
+  return static_cast<uint32_t>(z * static_cast<double>(0xffffff));
+}
+inline uint32_t clearDepthZ16(double z) {
+  if (z >= 1.0) return 0xffff;
+  if (!(z > 0.0)) return 0;
+  return static_cast<uint32_t>(z * static_cast<double>(0xffff));
+}
+
+// glClear's colour: float_to_ubyte (u_math.h), numerically RNE(f * 255) inside (0, 1).
+inline uint8_t clearColorUnorm8(float f) { return floatToUnorm8(f); }
+
+}  // namespace glff::mesa
+
+namespace glff::mesa {
+
+// The MXCSR flush-to-zero and denormals-are-zero bits. draw_vbo sets both for the vertex stages and
+// the clipper; llvmpipe's rasterizer and fragment shader run with them too; setup of triangles the
+// draw pipeline buffered runs after draw_vbo has restored the caller's mode (mesa-reference B1).
+class DenormalMode {
+ public:
+  static void set(bool flushToZero) {
+#if defined(__SSE2__)
+    unsigned csr = _mm_getcsr();
+    csr = flushToZero ? (csr | 0x8040u) : (csr & ~0x8040u);
+    _mm_setcsr(csr);
+#else
+    (void)flushToZero;
+#endif
+  }
+  // Restores the caller's mode on scope exit.
+  DenormalMode() {
+#if defined(__SSE2__)
+    saved_ = _mm_getcsr();
+#endif
+  }
+  ~DenormalMode() {
+#if defined(__SSE2__)
+    _mm_setcsr(saved_);
+#endif
+  }
+  DenormalMode(const DenormalMode&) = delete;
+  DenormalMode& operator=(const DenormalMode&) = delete;
+
+ private:
+  unsigned saved_ = 0;
+};
+
+}  // namespace glff::mesa

@@ -1,0 +1,265 @@
+// The order of the stages. Every pixel glff writes comes from here:
+//
+//   validate()            validate.cpp      lighting key, light vectors, MVP, viewport
+//   transformVertices()   transform.cpp     clip position, eye position, eye normal
+//   lightVertices()       lighting.cpp      front/back primary/secondary colours per vertex
+//   clampColors()         lighting.cpp      [0,1] clamp of every vertex colour
+//   viewportAndClipMask() transform.cpp     window coordinates and clip masks
+//   Assembler::draw()     below             primitives from the ten modes, provoking vertex,
+//                                           the draw-pipeline decision, clipping (clip.cpp)
+//   rasterTriangle()      raster.cpp        snapping, facing, culling, coverage, interpolation
+//   rasterPoint/Line()    raster_points_lines.cpp
+//   writeFragment()       fragment_ops.cpp  depth test, colour conversion and write
+//
+// A fragment's colour is computed in rasterTriangle (interpolation of the clamped vertex colours
+// that lightVertices produced) and converted in writeFragment.
+#include <cstring>
+
+#include "clip.h"
+#include "mesa_rules.h"
+#include "pipeline.h"
+#include "raster.h"
+
+namespace glff {
+
+namespace {
+
+// llvmpipe's draw module runs a non-indexed draw in pieces of at most this many vertices
+// (draw_pt_vsplit.c); the clipping decision is made per piece.
+constexpr uint32_t kVsplitMaxVertices = 4096;
+
+class Assembler {
+ public:
+  Assembler(const DerivedState& ds, const VertexOutputs& out, const RasterState& rs)
+      : ds_(ds), out_(out), rs_(rs) {
+    for (int i = 0; i < 3; ++i) {
+      window_.scale[i] = ds.vpScale[i];
+      window_.translate[i] = ds.vpTranslate[i];
+    }
+  }
+
+  void draw(const Primitive& p) {
+    // vsplit segments: the first primitive's vertex count and the increment per primitive decide
+    // where a long draw is cut (u_split_prim); strips overlap by first - incr vertices.
+    uint32_t first = 1, incr = 1;
+    switch (p.mode) {
+      case GL_POINTS: break;
+      case GL_LINES: first = incr = 2; break;
+      case GL_LINE_STRIP: case GL_LINE_LOOP: first = 2; incr = 1; break;
+      case GL_TRIANGLES: first = incr = 3; break;
+      case GL_TRIANGLE_STRIP: case GL_TRIANGLE_FAN: case GL_POLYGON: first = 3; incr = 1; break;
+      case GL_QUADS: first = incr = 4; break;
+      case GL_QUAD_STRIP: first = 4; incr = 2; break;
+    }
+    if (p.count < first) return;
+    const uint32_t count = p.count - (p.count - first) % incr;  // drop an incomplete last primitive
+    if (count <= kVsplitMaxVertices) {
+      run(p.mode, p.start, count, pipelineNeeded(p.start, count));
+      return;
+    }
+    // Long draws: pieces of `seg` vertices; strips overlap by first - incr, fans and polygons
+    // repeat vertex 0 in every piece.
+    const uint32_t seg = kVsplitMaxVertices - (kVsplitMaxVertices - first) % incr;
+    const bool fan = p.mode == GL_TRIANGLE_FAN || p.mode == GL_POLYGON;
+    if (!fan) {
+      for (uint32_t at = 0;; at += seg - (first - incr)) {
+        const uint32_t len = std::min(seg, count - at);
+        run(p.mode, p.start + at, len, pipelineNeeded(p.start + at, len));
+        if (at + len >= count) break;
+      }
+      return;
+    }
+    std::vector<uint32_t> idx;
+    for (uint32_t at = 1;; at += seg - 2) {
+      const uint32_t len = std::min(seg - 1, count - at);
+      idx.assign(1, p.start);
+      bool clipped = out_.mask[p.start] != 0;
+      for (uint32_t i = 0; i < len; ++i) {
+        idx.push_back(p.start + at + i);
+        clipped |= out_.mask[p.start + at + i] != 0;
+      }
+      remap_ = idx.data();
+      run(p.mode, 0, len + 1, clipped);
+      remap_ = nullptr;
+      if (at + len >= count) break;
+    }
+  }
+
+ private:
+  const DerivedState& ds_;
+  const VertexOutputs& out_;
+  const RasterState& rs_;
+  ClipWindow window_;
+  // Vertex indices of a fan piece (vertex 0 followed by a window), or null.
+  const uint32_t* remap_ = nullptr;
+
+  uint32_t index(uint32_t base, uint32_t i) const { return remap_ ? remap_[base + i] : base + i; }
+
+  bool pipelineNeeded(uint32_t start, uint32_t count) const {
+    for (uint32_t i = start; i < start + count; ++i)
+      if (out_.mask[i] != 0) return true;
+    return false;
+  }
+
+  void vertex(uint32_t i, ClipVertex& v) const {
+    for (int c = 0; c < 4; ++c) {
+      v.clip[c] = out_.clip[c][i];
+      v.win[c] = out_.win[c][i];
+    }
+    for (int s = 0; s < 4; ++s)
+      for (int c = 0; c < 4; ++c) v.color[s][c] = out_.color[s][c].empty() ? 0.0f : out_.color[s][c][i];
+    v.mask = out_.mask[i];
+  }
+
+  // One primitive run: the direct path (lp_setup_vbuf.c) or the draw pipeline
+  // (draw_decompose_tmp.h), which decompose quads differently.
+  void run(GLenum mode, uint32_t b, uint32_t n, bool pipeline) {
+    auto tri = [&](uint32_t i0, uint32_t i1, uint32_t i2) {
+      triangle(index(b, i0), index(b, i1), index(b, i2), pipeline);
+    };
+    switch (mode) {
+      case GL_TRIANGLES:
+        for (uint32_t i = 0; i + 2 < n; i += 3) tri(i, i + 1, i + 2);
+        break;
+      case GL_TRIANGLE_STRIP:
+        for (uint32_t i = 2; i < n; ++i) tri(i + (i & 1) - 2, i - (i & 1) - 1, i);
+        break;
+      case GL_TRIANGLE_FAN:
+        for (uint32_t i = 2; i < n; ++i) tri(0, i - 1, i);
+        break;
+      case GL_POLYGON:
+        for (uint32_t i = 2; i < n; ++i) tri(i - 1, i, 0);
+        break;
+      case GL_QUADS:
+        for (uint32_t i = 0; i + 3 < n; i += 4) {
+          if (pipeline || ds_.flat) {
+            tri(i, i + 1, i + 3);
+            tri(i + 1, i + 2, i + 3);
+          } else {
+            // rect(v0,v1,v2,v0,v2,v3): the diagonal 0-2 of non-indexed smooth draws.
+            tri(i, i + 1, i + 2);
+            tri(i, i + 2, i + 3);
+          }
+        }
+        break;
+      case GL_QUAD_STRIP:
+        for (uint32_t i = 0; i + 3 < n; i += 2) {
+          if (pipeline) {
+            tri(i + 2, i, i + 3);
+            tri(i, i + 1, i + 3);
+          } else {
+            tri(i, i + 1, i + 3);
+            tri(i + 2, i, i + 3);
+          }
+        }
+        break;
+      case GL_POINTS:
+        for (uint32_t i = 0; i < n; ++i) point(index(b, i));
+        break;
+      case GL_LINES:
+        for (uint32_t i = 0; i + 1 < n; i += 2) line(index(b, i), index(b, i + 1), pipeline);
+        break;
+      case GL_LINE_STRIP:
+      case GL_LINE_LOOP:
+        for (uint32_t i = 1; i < n; ++i) line(index(b, i - 1), index(b, i), pipeline);
+        if (mode == GL_LINE_LOOP && n >= 2) line(index(b, n - 1), index(b, 0), pipeline);
+        break;
+    }
+  }
+
+  void triangle(uint32_t i0, uint32_t i1, uint32_t i2, bool pipeline) {
+    ClipVertex v[3];
+    vertex(i0, v[0]);
+    vertex(i1, v[1]);
+    vertex(i2, v[2]);
+    if (!pipeline) {
+      rasterTriangle(rs_, v[0], v[1], v[2], v[2], /*setupFtz=*/true);
+      return;
+    }
+    const uint32_t orMask = v[0].mask | v[1].mask | v[2].mask;
+    if (v[0].mask & v[1].mask & v[2].mask) return;  // wholly outside one plane
+    if (orMask == 0) {
+      pipelineTriangle(v[0], v[1], v[2], v[2]);
+      return;
+    }
+    ClipVertex poly[kMaxClipVertices];
+    const int n = clipTriangle(v[0], v[1], v[2], orMask, window_, poly);
+    // The clipped polygon is emitted as a fan whose last vertex is poly[0]; flat shading copies
+    // the original provoking vertex's colours to it.
+    for (int i = 2; i < n; ++i) pipelineTriangle(poly[i - 1], poly[i], poly[0], v[2]);
+  }
+
+  // A triangle leaving the draw pipeline: its cull stage (float determinant) runs before
+  // llvmpipe's own fixed-point cull (draw_pipe_cull.c).
+  void pipelineTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, const ClipVertex& prov) {
+    if (rs_.cullEnabled) {
+      const float ex = a.win[0] - c.win[0], ey = a.win[1] - c.win[1];
+      const float fx = b.win[0] - c.win[0], fy = b.win[1] - c.win[1];
+      const float det = ex * fy - ey * fx;
+      const unsigned cullBits = rs_.cullFace == GL_FRONT ? 1u : rs_.cullFace == GL_BACK ? 2u : 3u;
+      if (det != 0.0f) {
+        const bool ccw = det < 0.0f;
+        const unsigned face = ccw == rs_.frontCcw ? 1u : 2u;
+        if (face & cullBits) return;
+      } else if (cullBits & 2u) {
+        return;  // zero area counts as back-facing
+      }
+    }
+    rasterTriangle(rs_, a, b, c, prov, /*setupFtz=*/false);
+  }
+
+  void point(uint32_t i) const {
+    if (out_.mask[i] != 0) return;  // clip_point drops any point whose own vertex is outside
+    ClipVertex v;
+    vertex(i, v);
+    rasterPoint(rs_, v);
+  }
+
+  void line(uint32_t i0, uint32_t i1, bool pipeline) const {
+    ClipVertex v[2];
+    vertex(i0, v[0]);
+    vertex(i1, v[1]);
+    if (v[0].mask & v[1].mask) return;
+    if (pipeline && (v[0].mask | v[1].mask)) {
+      if (!clipLine(v[0], v[1], v[0].mask | v[1].mask, window_)) return;
+    }
+    rasterLine(rs_, v[0], v[1]);
+  }
+};
+
+}  // namespace
+
+void drawBatch(ContextImpl& ctx) {
+  VertexBatch& batch = ctx.batch;
+  if (batch.prims.empty() || ctx.fb.width == 0) {
+    batch.clear();
+    return;
+  }
+  DerivedState ds;
+  validate(ctx, ds);  // C-side state math runs in the caller's floating-point mode, as Mesa's does
+
+  mesa::DenormalMode restore;
+  mesa::DenormalMode::set(true);  // draw_vbo: FTZ and DAZ for the vertex stages and the clipper
+  static thread_local VertexOutputs out;
+  const size_t n = batch.size();
+  out.resize(n, ds.key.enabled);
+  transformVertices(ds, batch, out);
+  if (ds.key.enabled) {
+    lightVertices(ds, batch, out);
+  } else {
+    // Lighting off: the vertex colours pass through.
+    std::memcpy(out.color[kFrontPrimary][0].data(), batch.r.data(), n * sizeof(float));
+    std::memcpy(out.color[kFrontPrimary][1].data(), batch.g.data(), n * sizeof(float));
+    std::memcpy(out.color[kFrontPrimary][2].data(), batch.b.data(), n * sizeof(float));
+    std::memcpy(out.color[kFrontPrimary][3].data(), batch.a.data(), n * sizeof(float));
+  }
+  clampColors(ds, out, n);
+  viewportAndClipMask(ds, out, n);
+
+  const RasterState rs = makeRasterState(ctx, ds);
+  Assembler assembler(ds, out, rs);
+  for (const Primitive& p : batch.prims) assembler.draw(p);
+  batch.clear();
+}
+
+}  // namespace glff

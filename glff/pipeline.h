@@ -1,0 +1,44 @@
+// The data that flows between the stages of pipeline.cpp.
+#pragma once
+
+#include <cstdint>
+#include <vector>
+
+#include "validate.h"
+
+namespace glff {
+
+// Colour slots a vertex carries out of lighting (gallium COL0, COL1, BFC0, BFC1).
+enum ColorSlot { kFrontPrimary = 0, kFrontSecondary = 1, kBackPrimary = 2, kBackSecondary = 3 };
+
+// Per-vertex results of the transform and lighting stages, one array per component.
+struct VertexOutputs {
+  std::vector<float> clip[4];   // clip coordinates x, y, z, w
+  std::vector<float> win[4];    // window x, y (gallium, y down), z, and 1/w
+  std::vector<uint32_t> mask;   // clip mask (generate_clipmask bits, clip.cpp)
+  std::vector<float> pos[3];    // lighting-space vertex position (only when lighting needs it)
+  std::vector<float> nrm[3];    // lighting-space normal (only when lighting)
+  std::vector<float> color[4][4];  // [ColorSlot][r,g,b,a], clamped to [0,1]
+  void resize(size_t n, bool lit);
+};
+
+// A vertex as the clipper and the rasterizer see it: position plus the colours setup may read.
+struct ClipVertex {
+  float clip[4];
+  float win[4];    // x, y, z, 1/w
+  float color[4][4];
+  uint32_t mask;
+};
+
+struct RasterState;  // raster.h
+
+void transformVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
+void lightVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
+void lightVerticesGeneral(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
+void clampColors(const DerivedState& ds, VertexOutputs& out, size_t n);
+void viewportAndClipMask(const DerivedState& ds, VertexOutputs& out, size_t n);
+
+// Runs the whole pipeline over the pending batch (pipeline.cpp).
+void drawBatch(ContextImpl& ctx);
+
+}  // namespace glff

@@ -1,0 +1,184 @@
+// Setup and rasterization of one triangle, llvmpipe's way:
+//  - vertices snap to a 1/256-pixel grid, rounding to even (calc_fixed_position);
+//  - the sign of the fixed-point area decides facing, culling and the back colours (lp_setup_tri.c);
+//  - coverage is three exact integer edge functions with the fill convention of do_triangle_ccw
+//    (left and bottom edges in GL terms own the pixel centres they pass through);
+//  - attribute planes come from the float positions (lp_state_setup.c calc_coef), evaluated per
+//    pixel with fused multiply-adds and a perspective divide (lp_bld_interp.c).
+#include <algorithm>
+#include <cmath>
+#include <cstdint>
+
+#include "mesa_rules.h"
+#include "raster.h"
+
+namespace glff {
+
+RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
+  RasterState rs;
+  rs.fb = &ctx.fb;
+  rs.x0 = 0;
+  rs.y0 = 0;
+  rs.x1 = ctx.fb.width;
+  rs.y1 = ctx.fb.height;
+  if (ctx.scissor.enabled) {
+    // The scissor box is in GL window coordinates (y up); the buffer rows run top down.
+    const int sx0 = ctx.scissor.x, sx1 = ctx.scissor.x + ctx.scissor.width;
+    const int sy0 = ctx.fb.height - (ctx.scissor.y + ctx.scissor.height);
+    const int sy1 = ctx.fb.height - ctx.scissor.y;
+    rs.x0 = std::max(rs.x0, sx0);
+    rs.x1 = std::min(rs.x1, sx1);
+    rs.y0 = std::max(rs.y0, sy0);
+    rs.y1 = std::min(rs.y1, sy1);
+  }
+  rs.cullEnabled = ctx.polygon.cullEnabled;
+  rs.cullFace = ctx.polygon.cullFace;
+  rs.frontCcw = ctx.polygon.frontFace == GL_CCW;
+  rs.twoSide = ds.key.enabled && ds.key.twoSide;
+  rs.flat = ds.flat;
+  rs.colorSum = ds.colorSum;
+  rs.depthTest = ctx.depth.test && ctx.fb.hasDepth();
+  rs.depthFunc = ctx.depth.func;
+  rs.depthWrite = ctx.depth.writeMask;
+  rs.pointSize = ctx.pointSize;
+  rs.lineWidth = ctx.lineWidth;
+  return rs;
+}
+
+namespace {
+
+// One interpolated quantity: value(px, py) = fma(dady, py, fma(dadx, px, a0)) at pixel centres.
+struct Plane {
+  float a0, dadx, dady;
+  float at(float px, float py) const { return mesa::fmuladd(dady, py, mesa::fmuladd(dadx, px, a0)); }
+};
+
+// calc_coef4 (lp_state_setup.c): plain float multiplies and subtractions, no FMA.
+struct PlaneSetup {
+  float x0, y0, dx01s, dy01s, dx20s, dy20s;
+  Plane plane(float a0, float a1, float a2) const {
+    const float da01 = a0 - a1;
+    const float da20 = a2 - a0;
+    Plane p;
+    p.dadx = da01 * dy20s - da20 * dy01s;
+    p.dady = da20 * dx01s - da01 * dx20s;
+    p.a0 = a0 - (p.dadx * (x0 - 0.5f) + p.dady * (y0 - 0.5f));
+    return p;
+  }
+};
+
+struct Edge {
+  int64_t c, dcdx, dcdy;
+};
+
+}  // namespace
+
+void rasterTriangle(const RasterState& rs, const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                    const ClipVertex& provoking, bool setupFtz) {
+  const ClipVertex* v[3] = {&a, &b, &c};
+  mesa::DenormalMode::set(setupFtz);
+  for (const ClipVertex* p : v)
+    if (!std::isfinite(p->win[0]) || !std::isfinite(p->win[1])) return;  // see known-differences.md
+  int64_t X[3], Y[3];
+  for (int i = 0; i < 3; ++i) {
+    X[i] = mesa::snapTriangle(v[i]->win[0]);
+    Y[i] = mesa::snapTriangle(v[i]->win[1]);
+  }
+  const int64_t area = (X[0] - X[1]) * (Y[2] - Y[0]) - (X[2] - X[0]) * (Y[0] - Y[1]);
+  if (area == 0) return;
+  const bool front = (area > 0) == rs.frontCcw;
+  if (rs.cullEnabled) {
+    if (rs.cullFace == GL_FRONT_AND_BACK) return;
+    if ((rs.cullFace == GL_FRONT) == front) return;
+  }
+  const int face = (rs.twoSide && !front) ? 1 : 0;
+  if (area < 0) {
+    // Reorder to (v1, v0, v2) so the area is positive; the last vertex stays last.
+    std::swap(v[0], v[1]);
+    std::swap(X[0], X[1]);
+    std::swap(Y[0], Y[1]);
+  }
+
+  Edge e[3];
+  for (int i = 0; i < 3; ++i) {
+    const int j = (i + 1) % 3;
+    e[i].dcdx = Y[i] - Y[j];
+    e[i].dcdy = X[i] - X[j];
+    e[i].c = e[i].dcdx * X[i] - e[i].dcdy * Y[i];
+    // Fill convention: with bottom_edge_rule (Y_0_TOP framebuffers) these edges own their centres.
+    if (e[i].dcdx < 0 || (e[i].dcdx == 0 && e[i].dcdy < 0)) e[i].c += 1;
+  }
+
+  // Conservative pixel bounds; the edge functions alone decide coverage.
+  const int64_t minX = std::min({X[0], X[1], X[2]}), maxX = std::max({X[0], X[1], X[2]});
+  const int64_t minY = std::min({Y[0], Y[1], Y[2]}), maxY = std::max({Y[0], Y[1], Y[2]});
+  const int bx0 = static_cast<int>(std::max<int64_t>(rs.x0, (minX >> mesa::kSubpixelBits)));
+  const int bx1 = static_cast<int>(std::min<int64_t>(rs.x1, (maxX >> mesa::kSubpixelBits) + 1));
+  const int by0 = static_cast<int>(std::max<int64_t>(rs.y0, (minY >> mesa::kSubpixelBits)));
+  const int by1 = static_cast<int>(std::min<int64_t>(rs.y1, (maxY >> mesa::kSubpixelBits) + 1));
+  if (bx0 >= bx1 || by0 >= by1) return;
+
+  // Attribute planes from the float window positions of the reordered vertices.
+  PlaneSetup ps;
+  ps.x0 = v[0]->win[0];
+  ps.y0 = v[0]->win[1];
+  const float dx01 = v[0]->win[0] - v[1]->win[0], dy01 = v[0]->win[1] - v[1]->win[1];
+  const float dx20 = v[2]->win[0] - v[0]->win[0], dy20 = v[2]->win[1] - v[0]->win[1];
+  const float ooa = 1.0f / (dx01 * dy20 - dy01 * dx20);
+  ps.dx20s = dx20 * ooa;
+  ps.dy20s = dy20 * ooa;
+  ps.dx01s = dx01 * ooa;
+  ps.dy01s = dy01 * ooa;
+
+  const Plane zPlane = ps.plane(v[0]->win[2], v[1]->win[2], v[2]->win[2]);
+  const int primary = face ? kBackPrimary : kFrontPrimary;
+  const int secondary = face ? kBackSecondary : kFrontSecondary;
+  const int channels = rs.colorSum ? 7 : 4;
+  auto attr = [&](const ClipVertex* p, int ch) {
+    return ch < 4 ? p->color[primary][ch] : p->color[secondary][ch - 4];
+  };
+  Plane colorPlanes[7];
+  Plane wPlane{};
+  float flatColor[7];
+  if (rs.flat) {
+    for (int ch = 0; ch < channels; ++ch) flatColor[ch] = attr(&provoking, ch);
+  } else {
+    // Perspective-correct colours: planes of colour * (1/w), divided by the 1/w plane per pixel.
+    wPlane = ps.plane(v[0]->win[3], v[1]->win[3], v[2]->win[3]);
+    for (int ch = 0; ch < channels; ++ch)
+      colorPlanes[ch] = ps.plane(attr(v[0], ch) * v[0]->win[3], attr(v[1], ch) * v[1]->win[3],
+                                 attr(v[2], ch) * v[2]->win[3]);
+  }
+
+  mesa::DenormalMode::set(true);  // lp_rast runs fragments with FTZ/DAZ
+  const int64_t one = mesa::kFixedOne;
+  for (int py = by0; py < by1; ++py) {
+    int64_t row[3];
+    for (int i = 0; i < 3; ++i) row[i] = e[i].c - e[i].dcdx * one * bx0 + e[i].dcdy * one * py;
+    for (int px = bx0; px < bx1; ++px) {
+      if (row[0] > 0 && row[1] > 0 && row[2] > 0) {
+        Fragment f;
+        f.x = px;
+        f.y = py;
+        const float fx = static_cast<float>(px), fy = static_cast<float>(py);
+        f.z = zPlane.at(fx, fy);
+        float col[7];
+        if (rs.flat) {
+          std::copy(flatColor, flatColor + channels, col);
+        } else {
+          const float rw = 1.0f / wPlane.at(fx, fy);
+          for (int ch = 0; ch < channels; ++ch) col[ch] = colorPlanes[ch].at(fx, fy) * rw;
+        }
+        for (int ch = 0; ch < 4; ++ch) f.color[ch] = col[ch];
+        if (rs.colorSum) {
+          // The fragment program adds the secondary colour after interpolation (ff_fragment_shader).
+          for (int ch = 0; ch < 3; ++ch) f.color[ch] = col[ch] + col[4 + ch];
+        }
+        writeFragment(rs, f);
+      }
+      for (int i = 0; i < 3; ++i) row[i] -= e[i].dcdx * one;
+    }
+  }
+}
+
+}  // namespace glff

@@ -1,0 +1,149 @@
+// The GL state glff keeps, in the GL 1.5 specification's terms (tables 6.5-6.13), and the batch of
+// vertices waiting to be drawn. Everything derived from it lives in DerivedState (validate.cpp).
+#pragma once
+
+#include <GL/gl.h>
+
+#include <array>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "matrix.h"
+
+namespace glff {
+
+constexpr int kMaxLights = 8;
+// Mesa's stack depths (src/mesa/main/config.h: MAX_MODELVIEW_STACK_DEPTH, MAX_PROJECTION_STACK_DEPTH,
+// MAX_TEXTURE_STACK_DEPTH).
+constexpr int kModelviewStackDepth = 32;
+constexpr int kProjectionStackDepth = 32;
+constexpr int kTextureStackDepth = 10;
+
+using Vec3 = std::array<float, 3>;
+using Vec4 = std::array<float, 4>;
+
+// One light source, as glLight stores it (GL 1.5 table 6.10). Position and spot direction are kept
+// in eye coordinates: transformed by the modelview current at the glLight call.
+struct LightSource {
+  bool enabled = false;
+  Vec4 ambient{0, 0, 0, 1};
+  Vec4 diffuse{0, 0, 0, 1};   // light 0 starts white (set in the Context constructor)
+  Vec4 specular{0, 0, 0, 1};  // likewise
+  Vec4 eyePosition{0, 0, 1, 0};
+  Vec3 spotDirection{0, 0, -1};
+  float spotExponent = 0;
+  float spotCutoff = 180;
+  float cosCutoff = 0;  // Mesa clamps cos(180°) = -1 to 0 (light.c init_light); unused while cutoff is 180
+  float constantAttenuation = 1;
+  float linearAttenuation = 0;
+  float quadraticAttenuation = 0;
+
+  bool positional() const { return eyePosition[3] != 0.0f; }
+  bool spot() const { return spotCutoff != 180.0f; }
+  // Mesa's key bit light_attenuated: anything but (1, 0, 0).
+  bool attenuated() const {
+    return constantAttenuation != 1.0f || linearAttenuation != 0.0f || quadraticAttenuation != 0.0f;
+  }
+};
+
+struct Material {
+  Vec4 ambient{0.2f, 0.2f, 0.2f, 1};
+  Vec4 diffuse{0.8f, 0.8f, 0.8f, 1};
+  Vec4 specular{0, 0, 0, 1};
+  Vec4 emission{0, 0, 0, 1};
+  float shininess = 0;
+};
+
+struct LightModel {
+  Vec4 ambient{0.2f, 0.2f, 0.2f, 1};
+  bool localViewer = false;
+  bool twoSide = false;
+  GLenum colorControl = GL_SINGLE_COLOR;
+};
+
+// Which material attributes track the current colour (glColorMaterial), per face.
+enum MaterialBit : unsigned {
+  kMatAmbient = 1,
+  kMatDiffuse = 2,
+  kMatSpecular = 4,
+  kMatEmission = 8,
+};
+
+struct Lighting {
+  bool enabled = false;
+  std::array<LightSource, kMaxLights> lights;
+  LightModel model;
+  std::array<Material, 2> material;  // [0] front, [1] back
+  bool colorMaterialEnabled = false;
+  GLenum colorMaterialFace = GL_FRONT_AND_BACK;
+  GLenum colorMaterialMode = GL_AMBIENT_AND_DIFFUSE;
+  GLenum shadeModel = GL_SMOOTH;
+  bool normalize = false;
+  bool rescaleNormal = false;
+  // The attributes colour material replaces, per face (bits of MaterialBit); 0 when disabled.
+  std::array<unsigned, 2> trackedMask() const;
+};
+
+struct Viewport {
+  int x = 0, y = 0, width = 0, height = 0;
+  double nearVal = 0.0, farVal = 1.0;
+};
+
+struct Polygon {
+  bool cullEnabled = false;
+  GLenum cullFace = GL_BACK;
+  GLenum frontFace = GL_CCW;
+  GLenum modeFront = GL_FILL;
+  GLenum modeBack = GL_FILL;
+};
+
+struct DepthState {
+  bool test = false;
+  GLenum func = GL_LESS;
+  bool writeMask = true;
+  double clear = 1.0;
+};
+
+struct Scissor {
+  bool enabled = false;
+  int x = 0, y = 0, width = 0, height = 0;
+};
+
+struct MatrixStack {
+  std::vector<Matrix> stack;  // stack.back() is the top
+  int maxDepth = 0;
+  Matrix& top() { return stack.back(); }
+  const Matrix& top() const { return stack.back(); }
+};
+
+// The current vertex attributes (GL 1.5 table 6.5).
+struct Current {
+  Vec4 color{1, 1, 1, 1};
+  Vec4 secondaryColor{0, 0, 0, 1};
+  Vec3 normal{0, 0, 1};
+  bool edgeFlag = true;
+};
+
+// Vertices between glBegin and glEnd (and consecutive glBegin/glEnd blocks that Mesa's vbo module
+// merges into one draw) in structure-of-arrays form: one array per attribute, so that the transform
+// and lighting stages run over whole batches.
+struct Primitive {
+  GLenum mode;
+  uint32_t start;
+  uint32_t count;
+};
+
+struct VertexBatch {
+  std::vector<float> x, y, z, w;     // object position
+  std::vector<float> nx, ny, nz;     // object normal
+  std::vector<float> r, g, b, a;     // primary colour
+  std::vector<float> sr, sg, sb;     // secondary colour
+  std::vector<uint8_t> edge;         // edge flag
+  std::vector<Primitive> prims;
+  uint32_t size() const { return static_cast<uint32_t>(x.size()); }
+  void clear();
+  void reserve(size_t n);
+};
+
+}  // namespace glff

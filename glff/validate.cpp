@@ -1,0 +1,185 @@
+#include "validate.h"
+
+#include <sstream>
+
+#include "mesa_rules.h"
+
+namespace glff {
+
+std::array<unsigned, 2> Lighting::trackedMask() const {
+  if (!colorMaterialEnabled) return {0, 0};
+  unsigned bits = 0;
+  switch (colorMaterialMode) {
+    case GL_AMBIENT: bits = kMatAmbient; break;
+    case GL_DIFFUSE: bits = kMatDiffuse; break;
+    case GL_SPECULAR: bits = kMatSpecular; break;
+    case GL_EMISSION: bits = kMatEmission; break;
+    case GL_AMBIENT_AND_DIFFUSE: bits = kMatAmbient | kMatDiffuse; break;
+  }
+  const bool front = colorMaterialFace != GL_BACK;
+  const bool back = colorMaterialFace != GL_FRONT;
+  return {front ? bits : 0u, back ? bits : 0u};
+}
+
+std::string LightingKey::to_string() const {
+  std::ostringstream s;
+  s << "lighting=" << enabled << " lights=" << lightCount << " space=" << (eyeSpace ? "eye" : "object")
+    << " localViewer=" << localViewer << " twoSide=" << twoSide << " separateSpecular=" << separateSpecular
+    << " shininessZero=" << shininessZero << " normalize=" << normalize << " rescale=" << rescale
+    << " tracked=" << tracked[0] << "/" << tracked[1];
+  return s.str();
+}
+
+namespace {
+
+void mul3(float* out, const float* a, const float* b) {
+  out[0] = a[0] * b[0];
+  out[1] = a[1] * b[1];
+  out[2] = a[2] * b[2];
+}
+
+// The viewport transform of _mesa_get_viewport_xform (main/viewport.c) flipped for OSMesa's
+// Y_0_TOP framebuffer by st_update_viewport (st_atom_viewport.c).
+void viewportTransform(const ContextImpl& ctx, DerivedState& out) {
+  const Viewport& vp = ctx.viewport;
+  const float halfW = 0.5f * static_cast<float>(vp.width);
+  const float halfH = 0.5f * static_cast<float>(vp.height);
+  out.vpScale[0] = halfW;
+  out.vpTranslate[0] = halfW + static_cast<float>(vp.x);
+  out.vpScale[1] = -halfH;
+  out.vpTranslate[1] = static_cast<float>(ctx.fb.height) - (halfH + static_cast<float>(vp.y));
+  out.vpScale[2] = static_cast<float>(0.5 * (vp.farVal - vp.nearVal));
+  out.vpTranslate[2] = static_cast<float>(0.5 * (vp.nearVal + vp.farVal));
+}
+
+}  // namespace
+
+void validate(ContextImpl& ctx, DerivedState& out) {
+  Matrix& mv = ctx.modelview.top();
+  Matrix& proj = ctx.projection.top();
+  mv.analyse();
+  proj.analyse();
+  // _mesa_update_modelview_project: P * MV with Mesa's product (m_matrix.c).
+  const Matrix mvp = multiply(proj, mv);
+  std::memcpy(out.mvp, mvp.m, sizeof out.mvp);
+  out.eyeFromObject = &mv;
+  viewportTransform(ctx, out);
+
+  const Lighting& L = ctx.lighting;
+  LightingKey& key = out.key;
+  key = LightingKey{};
+  out.flat = L.shadeModel == GL_FLAT;
+  key.enabled = L.enabled;
+  if (!L.enabled) {
+    out.colorSum = false;  // GL_COLOR_SUM is not implemented yet; secondary colour only with lighting
+    return;
+  }
+
+  // _mesa_update_lighting (light.c): which lights are on, and whether lighting needs eye space.
+  bool anyPositional = false, anySpot = false;
+  for (int i = 0; i < kMaxLights; ++i) {
+    const LightSource& l = L.lights[i];
+    if (!l.enabled) continue;
+    anyPositional |= l.positional();
+    anySpot |= l.spot();
+  }
+  key.localViewer = L.model.localViewer;
+  key.twoSide = L.model.twoSide;
+  key.separateSpecular = L.model.colorControl == GL_SEPARATE_SPECULAR_COLOR;
+  key.needVertexPosition = anyPositional || key.localViewer;
+  const bool needVertices = anyPositional || anySpot || key.separateSpecular || key.localViewer;
+  // _mesa_update_tnl_spaces: lighting under a modelview that is not length-preserving (by its
+  // flags, which glLoadIdentity leaves sticky) also needs eye coordinates.
+  key.eyeSpace = needVertices || !mv.isLengthPreserving();
+  key.normalize = L.normalize;
+  key.rescale = L.rescaleNormal;
+  key.tracked = L.trackedMask();
+  out.colorSum = key.separateSpecular;
+
+  // ffvertex_prog check_active_shininess: shininess 0 on the faces in use and not per vertex.
+  key.shininessZero = L.material[0].shininess == 0.0f && (!key.twoSide || L.material[1].shininess == 0.0f);
+
+  // STATE_NORMAL_SCALE (light.c update_modelview_scale).
+  out.normalScale = modelViewInvScale(mv, key.eyeSpace);
+
+  // compute_light_positions (light.c): _EyeZDir, _Position, _NormSpotDirection.
+  if (key.eyeSpace) {
+    out.eyeZDir[0] = 0;
+    out.eyeZDir[1] = 0;
+    out.eyeZDir[2] = 1;
+  } else {
+    const float z[3] = {0, 0, 1};
+    transformNormal(out.eyeZDir, z, mv.m);
+  }
+
+  for (int f = 0; f < 2; ++f) {
+    const Material& m = L.material[f];
+    out.shininess[f] = m.shininess;
+    for (int c = 0; c < 3; ++c) {
+      out.emission[f][c] = m.emission[c];
+      out.materialAmbient[f][c] = m.ambient[c];
+      // _BaseColor = e_cm + a_cs * a_cm (ACC_SCALE_3V in _mesa_update_material).
+      out.sceneColor[f][c] = m.emission[c] + L.model.ambient[c] * m.ambient[c];
+    }
+    out.sceneColor[f][3] = m.diffuse[3];
+  }
+  for (int c = 0; c < 3; ++c) out.lightModelAmbient[c] = L.model.ambient[c];
+
+  int n = 0;
+  for (int i = 0; i < kMaxLights; ++i) {
+    const LightSource& l = L.lights[i];
+    if (!l.enabled) continue;
+    LightDerived& d = out.lights[n++];
+    d = LightDerived{};
+    d.index = i;
+    d.positional = l.positional();
+    d.spot = l.spot();
+    d.attenuated = d.positional && l.attenuated();
+    float pos[4];
+    if (key.eyeSpace) {
+      std::memcpy(pos, l.eyePosition.data(), sizeof pos);
+    } else {
+      transformPoint(pos, mv.inv, l.eyePosition.data());
+    }
+    if (!d.positional) {
+      // STATE_LIGHT_POSITION_NORMALIZED and STATE_LIGHT_HALF_VECTOR (prog_statevars.c).
+      std::memcpy(d.VPinf, pos, sizeof d.VPinf);
+      mesa::normalize3fv(d.VPinf);
+      for (int c = 0; c < 3; ++c) d.Hinf[c] = d.VPinf[c] + out.eyeZDir[c];
+      mesa::normalize3fv(d.Hinf);
+    } else {
+      const float wInv = 1.0f / pos[3];
+      for (int c = 0; c < 3; ++c) d.P[c] = pos[c] * wInv;
+    }
+    if (d.spot) {
+      if (key.eyeSpace) {
+        std::memcpy(d.spotDir, l.spotDirection.data(), sizeof d.spotDir);
+        mesa::normalize3fv(d.spotDir);
+      } else {
+        float dir[3];
+        std::memcpy(dir, l.spotDirection.data(), sizeof dir);
+        mesa::normalize3fv(dir);
+        transformNormal(d.spotDir, dir, mv.m);
+      }
+      mesa::normalize3fv(d.spotDir);
+      d.cosCutoff = l.cosCutoff;
+      d.spotExponent = l.spotExponent;
+    }
+    d.k[0] = l.constantAttenuation;
+    d.k[1] = l.linearAttenuation;
+    d.k[2] = l.quadraticAttenuation;
+    for (int c = 0; c < 3; ++c) {
+      d.ambient[c] = l.ambient[c];
+      d.diffuse[c] = l.diffuse[c];
+      d.specular[c] = l.specular[c];
+    }
+    for (int f = 0; f < 2; ++f) {
+      mul3(d.prodAmbient[f], l.ambient.data(), L.material[f].ambient.data());
+      mul3(d.prodDiffuse[f], l.diffuse.data(), L.material[f].diffuse.data());
+      mul3(d.prodSpecular[f], l.specular.data(), L.material[f].specular.data());
+    }
+  }
+  key.lightCount = n;
+}
+
+}  // namespace glff

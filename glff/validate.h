@@ -1,0 +1,70 @@
+// validate(): derives, once per draw, what the stages need from the GL state: the lighting key,
+// per-light vectors in the space lighting runs in, light products, the MVP and the viewport
+// transform. Mesa does the same work in _mesa_update_state (light.c, prog_statevars.c, st atoms).
+#pragma once
+
+#include <array>
+#include <string>
+
+#include "context_impl.h"
+
+namespace glff {
+
+// Which parts of the lighting equation this state needs. The lighting stage specialises on it;
+// the general kernel reads the same fields at run time (lighting.cpp).
+struct LightingKey {
+  bool enabled = false;     // GL_LIGHTING
+  bool eyeSpace = false;    // Mesa's _NeedEyeCoords; false: lighting in object space
+  bool localViewer = false;
+  bool twoSide = false;
+  bool separateSpecular = false;
+  bool shininessZero = false;  // ffvertex_prog material_shininess_is_zero: no half vectors at all
+  bool normalize = false;
+  bool rescale = false;
+  bool needVertexPosition = false;  // positional lights or local viewer
+  std::array<unsigned, 2> tracked{0, 0};  // colour-material attributes per face
+  int lightCount = 0;
+  std::string to_string() const;
+};
+
+struct LightDerived {
+  int index = 0;
+  bool positional = false;
+  bool spot = false;
+  bool attenuated = false;  // distance attenuation is computed (positional and not (1,0,0))
+  float VPinf[3] = {};      // directional: normalised _Position (STATE_LIGHT_POSITION_NORMALIZED)
+  float Hinf[3] = {};       // directional, infinite viewer (STATE_LIGHT_HALF_VECTOR)
+  float P[3] = {};          // positional: _Position divided by its w
+  float spotDir[3] = {};    // _NormSpotDirection
+  float cosCutoff = 0;
+  float spotExponent = 0;
+  float k[3] = {1, 0, 0};   // constant, linear, quadratic attenuation
+  float ambient[3] = {}, diffuse[3] = {}, specular[3] = {};  // the light's own colours
+  // Light products a_cli*a_cm, d_cli*d_cm, s_cli*s_cm per face (STATE_LIGHTPROD, C float).
+  float prodAmbient[2][3] = {}, prodDiffuse[2][3] = {}, prodSpecular[2][3] = {};
+};
+
+struct DerivedState {
+  LightingKey key;
+  std::array<LightDerived, kMaxLights> lights;
+  // e_cm + a_cs*a_cm per face, alpha = the face's diffuse alpha (STATE_LIGHTMODEL_SCENECOLOR).
+  float sceneColor[2][4] = {};
+  float lightModelAmbient[3] = {};
+  float shininess[2] = {0, 0};
+  float emission[2][3] = {};
+  float materialAmbient[2][3] = {};
+  float normalScale = 1.0f;  // STATE_NORMAL_SCALE (_ModelViewInvScale)
+  float eyeZDir[3] = {0, 0, 1};
+
+  float mvp[16] = {};        // clipFromObject, column-major (ctx->_ModelProjectMatrix)
+  const Matrix* eyeFromObject = nullptr;
+
+  // Window transform in gallium coordinates (y down): xw = fma(x_ndc, scale, translate).
+  float vpScale[3] = {}, vpTranslate[3] = {};
+  bool colorSum = false;     // secondary colour added per fragment
+  bool flat = false;
+};
+
+void validate(ContextImpl& ctx, DerivedState& out);
+
+}  // namespace glff

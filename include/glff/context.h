@@ -1,0 +1,76 @@
+// glff::Context: the OpenGL 1.x fixed-function pipeline as a C++ object.
+//
+// Every GL 1.0-1.5 entry point is a method of the same name without the `gl` prefix
+// (ctx.Lightfv(GL_LIGHT0, GL_POSITION, p) is glLightfv). The class exports no gl* symbol, so a
+// process can hold glff contexts and Mesa's real gl* functions side by side (the conformance
+// harness does). The drop-in library (glff-osmesa) forwards each gl* call to the current Context.
+#pragma once
+
+#include <GL/gl.h>
+
+#include <cstdint>
+#include <functional>
+#include <memory>
+#include <string>
+
+namespace glff {
+
+// How the colour buffer stores a pixel. 8-bit formats quantise exactly as llvmpipe's unorm8 output;
+// Float keeps the unclamped fragment colour, as a GL_FLOAT OSMesa buffer does.
+enum class ColorStorage { Unorm8, Float };
+
+struct ContextConfig {
+  int depthBits = 24;   // 0, 16 or 24 (OSMesa never gives 32-bit float depth)
+  int stencilBits = 0;  // recorded only; there is no stencil test yet
+};
+
+struct ContextImpl;
+
+class Context {
+ public:
+  explicit Context(const ContextConfig& config = {});
+  ~Context();
+  Context(const Context&) = delete;
+  Context& operator=(const Context&) = delete;
+
+  // Allocates the framebuffer (colour and depth), initially zero like llvmpipe's resources.
+  // Sets the viewport and scissor to the whole buffer the first time, as MakeCurrent does.
+  void setFramebuffer(int width, int height, ColorStorage storage);
+  int width() const;
+  int height() const;
+  ColorStorage colorStorage() const;
+
+  // The colour buffer, row 0 = top (the rasterizer's orientation). Unorm8: 4 bytes RGBA per pixel;
+  // Float: 4 floats RGBA per pixel. Pending vertices are drawn first.
+  const void* colorBuffer();
+  // Z in the low 24 bits (OSMesaGetDepthBuffer's layout); nullptr without a depth buffer.
+  const uint32_t* depthBuffer();
+  int depthBits() const;
+
+  // Copies the image into `dst` (RGBA8), rows bottom-up when yUp (OSMesa's default layout).
+  void readRGBA8(uint8_t* dst, bool yUp);
+  void readRGBAFloat(float* dst, bool yUp);
+
+  // Called after every glFlush/glFinish; OSMesa uses it to write the user's buffer.
+  void setFlushCallback(std::function<void()> onFlush);
+
+  // A text dump of the state that lighting reads (for logs, tools and test failures).
+  std::string to_string() const;
+
+  ContextImpl& impl() { return *impl_; }
+
+#define GLFF_ENTRY(ret, name, params, args) ret name params;
+#include <glff/gl_entry_points.def>
+#undef GLFF_ENTRY
+
+ private:
+  std::unique_ptr<ContextImpl> impl_;
+};
+
+// The library's version, reported by glGetString(GL_RENDERER).
+const char* version();
+
+// Prints "glff: warning: <name> is not implemented ..." once per name per process.
+void warnUnimplemented(const char* name);
+
+}  // namespace glff
