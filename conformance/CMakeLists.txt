@@ -1,9 +1,11 @@
 # The conformance side: the only part of glff that links Mesa's OSMesa.
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
-find_package(OpenImageIO REQUIRED)
+# OpenImageIO through pkg-config: its Debian CMake package names /usr/include/opencv4, which
+# exists only with libopencv-dev.
+pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
 add_library(glff_conformance STATIC backends.cpp image_diff.cpp)
 target_compile_definitions(glff_conformance PUBLIC GL_GLEXT_PROTOTYPES)
 target_include_directories(glff_conformance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(glff_conformance PUBLIC glff PkgConfig::OSMESA OpenImageIO::OpenImageIO glff_options)
+target_link_libraries(glff_conformance PUBLIC glff PkgConfig::OSMESA PkgConfig::OIIO glff_options)

@@ -9,3 +9,9 @@ function(glff_unit_test name)
 endfunction()
 
 glff_unit_test(matrix_test)
+glff_unit_test(lighting_test)
+
+# The OSMesa drop-in end to end (needs Mesa's OSMesa and GLU to compare against).
+if(GLFF_BUILD_CONFORMANCE)
+  add_test(NAME dropin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dropin_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
+endif()
