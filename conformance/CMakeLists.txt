@@ -9,3 +9,8 @@ add_library(glff_conformance STATIC backends.cpp image_diff.cpp)
 target_compile_definitions(glff_conformance PUBLIC GL_GLEXT_PROTOTYPES)
 target_include_directories(glff_conformance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(glff_conformance PUBLIC glff PkgConfig::OSMESA PkgConfig::OIIO glff_options)
+
+# Matrix arithmetic and flags against Mesa (glGetFloatv, glClipPlane/glGetClipPlane readback).
+add_executable(matrix_osmesa_check matrix_osmesa_check.cpp)
+target_link_libraries(matrix_osmesa_check PRIVATE glff_objects PkgConfig::OSMESA)
+add_test(NAME matrix_vs_osmesa COMMAND matrix_osmesa_check 3000 1)
