@@ -14,3 +14,9 @@ target_link_libraries(glff_conformance PUBLIC glff PkgConfig::OSMESA PkgConfig::
 add_executable(matrix_osmesa_check matrix_osmesa_check.cpp)
 target_link_libraries(matrix_osmesa_check PRIVATE glff_objects PkgConfig::OSMESA)
 add_test(NAME matrix_vs_osmesa COMMAND matrix_osmesa_check 3000 1)
+
+# The drop-in's OSMesa semantics against Mesa's, both loaded with dlopen in one process.
+add_executable(osmesa_api_test osmesa_api_test.cpp)
+target_include_directories(osmesa_api_test PRIVATE ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(osmesa_api_test PRIVATE ${CMAKE_DL_LIBS})
+add_test(NAME osmesa_api_vs_mesa COMMAND osmesa_api_test $<TARGET_FILE:glff_osmesa>)

@@ -74,7 +74,7 @@ void writeUserBuffer(OSMesaContext c) {
   const int bpp = bytesPerPixel(c->format, c->type);
   const size_t stride = static_cast<size_t>(bpp) * (c->rowLength ? c->rowLength : w);
   const void* src = gl.colorBuffer();
-  const bool eightBit = c->type == GL_UNSIGNED_BYTE;
+  const bool eightBit = c->type == GL_UNSIGNED_BYTE || c->type == GL_UNSIGNED_SHORT_5_6_5;
   for (int row = 0; row < h; ++row) {
     // Internal row 0 is the top; with Y_UP the user's row 0 is the bottom.
     const int dstRow = c->yUp ? h - 1 - row : row;
@@ -88,6 +88,13 @@ void writeUserBuffer(OSMesaContext c) {
           case OSMESA_BGRA: d[0] = p[2]; d[1] = p[1]; d[2] = p[0]; d[3] = p[3]; break;
           case OSMESA_ARGB: d[0] = p[3]; d[1] = p[0]; d[2] = p[1]; d[3] = p[2]; break;
           case OSMESA_RGB: d[0] = p[0]; d[1] = p[1]; d[2] = p[2]; break;
+          case OSMESA_RGB_565: {
+            // llvmpipe packs B5G6R5 from the unorm8 values by truncation (measured: RNE to 5 bits
+            // differs on 54 of 256 levels, r8 >> 3 on none).
+            const uint16_t v = static_cast<uint16_t>(((p[0] >> 3) << 11) | ((p[1] >> 2) << 5) | (p[2] >> 3));
+            std::memcpy(d, &v, 2);
+            break;
+          }
           default: std::memcpy(d, p, 4);
         }
         continue;
@@ -96,15 +103,11 @@ void writeUserBuffer(OSMesaContext c) {
       const int channels = c->format == OSMESA_RGB ? 3 : 4;
       if (c->type == GL_FLOAT) {
         std::memcpy(dst + static_cast<size_t>(x) * bpp, p, sizeof(float) * channels);
-      } else if (c->type == GL_UNSIGNED_SHORT) {
+      } else {
         // R16G16B16(A16)_UNORM for every 4-channel format: Mesa has no BGRA/ARGB 16-bit format.
         uint16_t v[4];
         for (int ch = 0; ch < channels; ++ch) v[ch] = toUnorm(p[ch], 65535.0f);
         std::memcpy(dst + static_cast<size_t>(x) * bpp, v, sizeof(uint16_t) * channels);
-      } else {
-        const uint16_t v = static_cast<uint16_t>((toUnorm(p[0], 31.0f) << 11) | (toUnorm(p[1], 63.0f) << 5) |
-                                                 toUnorm(p[2], 31.0f));
-        std::memcpy(dst + static_cast<size_t>(x) * 2, &v, 2);
       }
     }
   }
@@ -216,8 +219,9 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer, GLen
     std::fprintf(stderr, "OSMesaMakeCurrent(unsupported format/type)\n");
     return GL_FALSE;
   }
-  const glff::ColorStorage storage =
-      type == GL_UNSIGNED_BYTE ? glff::ColorStorage::Unorm8 : glff::ColorStorage::Float;
+  const glff::ColorStorage storage = type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT_5_6_5
+                                          ? glff::ColorStorage::Unorm8
+                                          : glff::ColorStorage::Float;
   // A buffer of another size or format gets a new (zeroed) internal framebuffer; the same one
   // keeps its contents. The user's buffer is not read (osmesa.c: "XXX").
   if (!c->bound || c->width != width || c->height != height || c->type != type ||
