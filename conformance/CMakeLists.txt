@@ -5,9 +5,12 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # exists only with libopencv-dev.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
-add_library(glff_conformance STATIC backends.cpp image_diff.cpp)
+add_library(glff_conformance STATIC backends.cpp image_diff.cpp exact_lighting.cpp)
 target_compile_definitions(glff_conformance PUBLIC GL_GLEXT_PROTOTYPES)
 target_include_directories(glff_conformance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+# The shared library, not the object files: its weak stubs for unimplemented entry points must be
+# resolved against the strong definitions when the library is linked, never by archive order.
+target_include_directories(glff_conformance PUBLIC ${CMAKE_SOURCE_DIR}/glff)
 target_link_libraries(glff_conformance PUBLIC glff PkgConfig::OSMESA PkgConfig::OIIO glff_options)
 
 # Matrix arithmetic and flags against Mesa (glGetFloatv, glClipPlane/glGetClipPlane readback).
@@ -20,3 +23,27 @@ add_executable(osmesa_api_test osmesa_api_test.cpp)
 target_include_directories(osmesa_api_test PRIVATE ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(osmesa_api_test PRIVATE ${CMAKE_DL_LIBS})
 add_test(NAME osmesa_api_vs_mesa COMMAND osmesa_api_test $<TARGET_FILE:glff_osmesa>)
+
+# Scene files: the parser, the call table and the replay (scene.h, scene_replay.h).
+add_library(glff_scene STATIC scene.cpp)
+target_include_directories(glff_scene PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(glff_scene PUBLIC glff_options)
+target_sources(glff_conformance PRIVATE random_scene.cpp)
+target_link_libraries(glff_conformance PUBLIC glff_scene)
+
+# Every scene of the corpus is a test: glff against llvmpipe within the scene's tolerance and the
+# known-differences list. glff-diff writes no images here; run it on the folder for the report.
+set(GLFF_SCENE_DIR ${CMAKE_CURRENT_SOURCE_DIR}/scenes)
+file(GLOB_RECURSE GLFF_SCENES RELATIVE ${GLFF_SCENE_DIR} CONFIGURE_DEPENDS ${GLFF_SCENE_DIR}/*.scene)
+foreach(scene ${GLFF_SCENES})
+  add_test(NAME scene/${scene}
+    COMMAND glff-diff --quiet --no-images -j 1 --out ${CMAKE_BINARY_DIR}/scene-tests --only ${scene} ${GLFF_SCENE_DIR})
+endforeach()
+# Generated scenes from fixed seeds.
+add_test(NAME scene/random-seeds-1-40
+  COMMAND glff-diff --quiet --no-images -j 2 --out ${CMAKE_BINARY_DIR}/random-tests --random 40 --seed 1)
+
+# Numerical stability: glff and Mesa per-vertex colours against the double-precision evaluator.
+add_executable(stability_test stability_test.cpp)
+target_link_libraries(stability_test PRIVATE glff_conformance)
+add_test(NAME stability_vs_exact COMMAND stability_test)

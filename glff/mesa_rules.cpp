@@ -64,8 +64,9 @@ float log2Approx(float x) {
 }
 
 float exp2Approx(float x) {
-  // lp_build_exp2: clamp, split into integer and fractional parts, 2^ip from exponent bits.
-  if (x > 129.0f) x = 129.0f;
+  // lp_build_exp2: clamp to [-126.99999, 128], split into integer and fractional parts, 2^ip
+  // from exponent bits.
+  if (x > 128.0f) x = 128.0f;  // 2^128 is +inf: an overflowing pow stays infinite
   if (!(x >= -126.99999f)) x = -126.99999f;
   const float ip = std::floor(x);
   const float f = x - ip;

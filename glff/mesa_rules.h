@@ -65,8 +65,12 @@ float pow(float x, float y);
 float log2Approx(float x);
 float exp2Approx(float x);
 
-// Vertex colour clamp in the draw module (do_clamp_vertex_color, draw_llvm.c): NaN becomes 0.
-inline float clamp01(float x) { return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f; }
+// Vertex colour clamp in the draw module (do_clamp_vertex_color, draw_llvm.c). The SSE min/max
+// pair it compiles to turns NaN into 1 (measured: colours from 1/0 attenuation and 0*inf).
+inline float clamp01(float x) {
+  if (x != x) return 1.0f;
+  return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f;
+}
 
 // --- C-side constants (main/light.c, program/prog_statevars.c; Debian amd64 C has no FMA) --------
 

@@ -1,2 +1,6 @@
 add_executable(glff-lecture lecture.cpp)
 target_link_libraries(glff-lecture PRIVATE glff_conformance)
+
+find_package(nlohmann_json REQUIRED)
+add_executable(glff-diff glff-diff.cpp)
+target_link_libraries(glff-diff PRIVATE glff_conformance nlohmann_json::nlohmann_json)
