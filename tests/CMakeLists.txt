@@ -18,3 +18,8 @@ glff_unit_test(api_test)
 if(GLFF_BUILD_CONFORMANCE)
   add_test(NAME dropin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dropin_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})
 endif()
+if(GLFF_BUILD_CONFORMANCE)
+  add_test(NAME html_report COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/html_report_test.sh $<TARGET_FILE:glff-diff>
+    ${CMAKE_SOURCE_DIR}/conformance/scenes)
+  set_tests_properties(html_report PROPERTIES SKIP_RETURN_CODE 77)
+endif()

@@ -338,7 +338,11 @@ void writeHtml(const std::string& path, const json& report) {
        "  const key = tr => { const t = tr.children[col].textContent; return num ? (t === 'inf' ? Infinity : parseFloat(t)) : t; };\n"
        "  const rows = [...body.rows].sort((a, b) => { const x = key(a), y = key(b); return (x < y ? -1 : x > y ? 1 : 0) * (dir === 'asc' ? 1 : -1); });\n"
        "  rows.forEach(r => body.appendChild(r));\n"
-       "}));\n</script>\n</body></html>\n";
+       "}));\n"
+       "// report.html#sort=N opens sorted by column N, largest first (used by the headless test).\n"
+       "const m = location.hash.match(/sort=(\\d+)/);\n"
+       "if (m) document.querySelectorAll('#results th')[+m[1]].click();\n"
+       "</script>\n</body></html>\n";
 }
 
 std::string summaryOf(const json& scenes) {
@@ -398,6 +402,14 @@ int main(int argc, char** argv) {
     const OptionSpec* spec = nullptr;
     for (const OptionSpec& o : kOptions)
       if (a == o.name) spec = &o;
+    // -jN as well as -j N, as make and ctest accept.
+    if (!spec && a.size() > 2 && a.rfind("-j", 0) == 0) {
+      if (!parseInt(a.c_str() + 2, opt.jobs)) {
+        std::fprintf(stderr, "glff-diff: bad value for -j: %s\n", a.c_str() + 2);
+        return 2;
+      }
+      continue;
+    }
     if (!spec) {
       if (!a.empty() && a[0] == '-') {
         std::fprintf(stderr, "glff-diff: unknown option %s\n", a.c_str());
