@@ -112,7 +112,7 @@ Context::Context(const ContextConfig& config) : impl_(std::make_unique<ContextIm
   c.projection.maxDepth = kProjectionStackDepth;
   c.texture.stack.assign(1, Matrix());
   c.texture.maxDepth = kTextureStackDepth;
-  c.batch.reserve(1024);
+  c.batch.reserve(8192);  // enough for most glBegin/glEnd blocks without regrowing
 }
 
 Context::~Context() = default;

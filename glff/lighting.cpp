@@ -42,15 +42,16 @@ struct StaticKey {
 inline float max0(float x) { return x > 0.0f ? x : 0.0f; }
 
 // The LIT instruction (ptn_lit): (1, max(d.x,0), d.x <= 0 ? 0 : pow(max(d.y,0), clamp(d.w)), 1).
+template <bool Fma>
 inline float litSpecular(float nL, float nH, float shininess) {
   if (0.0f >= nL) return 0.0f;
   float s = shininess;
   s = s < -128.0f ? -128.0f : (s > 128.0f ? 128.0f : s);
-  return mesa::pow(max0(nH), s);
+  return mesa::powT<Fma>(max0(nH), s);
 }
 
-template <class K>
-void lightKernel(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
+template <bool Fma, class K>
+[[gnu::always_inline]] inline void lightKernel(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
   const K k(ds.key);
   const size_t n = in.size();
   const int faces = k.twoSide ? 2 : 1;
@@ -129,7 +130,7 @@ void lightKernel(const DerivedState& ds, const VertexBatch& in, VertexOutputs& o
         const float negVP[3] = {-VP[0], -VP[1], -VP[2]};
         const float spot = mesa::dp3(negVP, L.spotDir);
         const float inside = L.cosCutoff < spot ? 1.0f : 0.0f;  // strict, as nir_slt
-        spotAtt = inside * mesa::pow(std::fabs(spot), L.spotExponent);
+        spotAtt = inside * mesa::powT<Fma>(std::fabs(spot), L.spotExponent);
         att = spotAtt;
         hasAtt = true;
       }
@@ -161,7 +162,7 @@ void lightKernel(const DerivedState& ds, const VertexBatch& in, VertexOutputs& o
           const float shin = k.shininessZero ? dx : ds.shininess[f];
           lx = att;
           ly = max0(dx) * att;
-          lz = litSpecular(dx, dy, shin) * att;
+          lz = litSpecular<Fma>(dx, dy, shin) * att;
           for (int c = 0; c < 3; ++c) col[f][c] = mesa::mad(lx, amb[c], col[f][c]);
         } else {
           if (k.shininessZero) {
@@ -170,7 +171,7 @@ void lightKernel(const DerivedState& ds, const VertexBatch& in, VertexOutputs& o
             lz = 0.0f < dx ? 1.0f : 0.0f;
           } else {
             ly = max0(dx);
-            lz = litSpecular(dx, dy, ds.shininess[f]);
+            lz = litSpecular<Fma>(dx, dy, ds.shininess[f]);
           }
           for (int c = 0; c < 3; ++c) col[f][c] = amb[c] + col[f][c];
         }
@@ -198,15 +199,26 @@ void lightKernel(const DerivedState& ds, const VertexBatch& in, VertexOutputs& o
 
 using Kernel = void (*)(const DerivedState&, const VertexBatch&, VertexOutputs&);
 
-template <int Bits>
-constexpr Kernel kernelFor() {
-  return &lightKernel<StaticKey<(Bits & 1) != 0, (Bits & 2) != 0, (Bits & 4) != 0, (Bits & 8) != 0,
-                                (Bits & 16) != 0>>;
+// Each kernel twice: with llvmpipe's fused multiply-adds in pow (compiled for FMA) and without.
+template <class K>
+#if defined(__x86_64__) || defined(__i386__)
+[[gnu::target("fma")]]
+#endif
+void lightKernelFma(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
+  lightKernel<true, K>(ds, in, out);
 }
 
+template <class K>
+void lightKernelNoFma(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
+  lightKernel<false, K>(ds, in, out);
+}
+
+template <int Bits>
+using KeyFor = StaticKey<(Bits & 1) != 0, (Bits & 2) != 0, (Bits & 4) != 0, (Bits & 8) != 0, (Bits & 16) != 0>;
+
 template <int... I>
-constexpr std::array<Kernel, sizeof...(I)> kernelTable(std::integer_sequence<int, I...>) {
-  return {kernelFor<I>()...};
+constexpr std::array<std::array<Kernel, sizeof...(I)>, 2> kernelTable(std::integer_sequence<int, I...>) {
+  return {{{&lightKernelNoFma<KeyFor<I>>...}, {&lightKernelFma<KeyFor<I>>...}}};
 }
 
 constexpr auto kKernels = kernelTable(std::make_integer_sequence<int, 32>{});
@@ -217,11 +229,12 @@ void lightVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs&
   const RuntimeKey k(ds.key);
   const int bits = (k.twoSide ? 1 : 0) | (k.separate ? 2 : 0) | (k.localViewer ? 4 : 0) |
                    (k.shininessZero ? 8 : 0) | (k.tracked ? 16 : 0);
-  kKernels[bits](ds, in, out);
+  kKernels[mesa::hostHasFma() ? 1 : 0][bits](ds, in, out);
 }
 
 void lightVerticesGeneral(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
-  lightKernel<RuntimeKey>(ds, in, out);
+  if (mesa::hostHasFma()) lightKernelFma<RuntimeKey>(ds, in, out);
+  else lightKernelNoFma<RuntimeKey>(ds, in, out);
 }
 
 void clampColors(const DerivedState& ds, VertexOutputs& out, size_t n) {

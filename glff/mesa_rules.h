@@ -27,6 +27,14 @@ inline float fmuladd(float a, float b, float c) {
   return hostHasFma() ? std::fma(a, b, c) : a * b + c;
 }
 
+// The same with the decision made at compile time, for hot loops that are compiled twice (once
+// with target("fma"), where __builtin_fmaf is one instruction) and dispatched once per primitive.
+template <bool Fma>
+inline float fmuladdT(float a, float b, float c) {
+  if constexpr (Fma) return __builtin_fmaf(a, b, c);
+  else return a * b + c;
+}
+
 // Round to nearest even, as cvtps2dq in the default MXCSR; out-of-range and NaN give INT_MIN,
 // the x86 "integer indefinite" (llvmpipe snaps with it: calc_fixed_position, lp_setup_tri.c).
 inline int32_t iroundEven(float x) {
@@ -60,10 +68,76 @@ inline float dp3(float ax, float ay, float az, float bx, float by, float bz) {
 inline float rsq(float x) { return 1.0f / std::sqrt(std::fabs(x)); }
 
 // lp_build_pow: pow(x, y) = x == 0 ? 0 : exp2(log2(x) * y), with llvmpipe's polynomial log2 and
-// exp2 (lp_build_log2_approx, lp_build_exp2). pow(0, 0) is 0, not 1.
+// exp2 (lp_build_log2_approx, lp_build_exp2). pow(0, 0) is 0, not 1. The T forms take the FMA
+// decision as a template argument (see fmuladdT); the plain ones dispatch on the host.
 float pow(float x, float y);
 float log2Approx(float x);
 float exp2Approx(float x);
+
+namespace detail {
+
+inline float asFloat(uint32_t bits) {
+  float f;
+  std::memcpy(&f, &bits, sizeof f);
+  return f;
+}
+inline uint32_t asBits(float f) {
+  uint32_t bits;
+  std::memcpy(&bits, &f, sizeof bits);
+  return bits;
+}
+
+// lp_build_polynomial splits even and odd coefficients and evaluates both in x^2 with lp_build_mad
+// (llvm.fmuladd), then combines them with one more mad.
+template <bool Fma, int N>
+inline float polynomial(float x, const float (&c)[N]) {
+  const float x2 = x * x;
+  float even = c[N % 2 == 0 ? N - 2 : N - 1];
+  for (int i = (N % 2 == 0 ? N - 4 : N - 3); i >= 0; i -= 2) even = fmuladdT<Fma>(x2, even, c[i]);
+  float odd = c[N % 2 == 0 ? N - 1 : N - 2];
+  for (int i = (N % 2 == 0 ? N - 3 : N - 4); i >= 1; i -= 2) odd = fmuladdT<Fma>(x2, odd, c[i]);
+  return fmuladdT<Fma>(odd, x, even);
+}
+
+// Minimax coefficients of llvmpipe's approximations (lp_bld_arit.c), rounded to float as gallivm does.
+inline constexpr float kLog2Poly[5] = {2.88539009343309178325f, 0.961791550404184197881f, 0.577440339438736392009f,
+                                       0.403343858251329912514f, 0.406718052498846252698f};
+inline constexpr float kExp2Poly[6] = {1.0f, 0.693153073200168932794f, 0.240153617044375388211f,
+                                       0.0558263180532956664775f, 0.00898934009049466391101f,
+                                       0.00187757667519147912699f};
+
+}  // namespace detail
+
+template <bool Fma>
+inline float log2ApproxT(float x) {
+  // lp_build_log2_approx: x = 2^e * m, m in [1,2); log2 = y*P(y^2) + e with y = (m-1)/(m+1).
+  const uint32_t bits = detail::asBits(x);
+  const float e = static_cast<float>(static_cast<int>((bits >> 23) & 0xff) - 127);
+  const float m = detail::asFloat((bits & 0x007fffffu) | 0x3f800000u);
+  const float y = (m - 1.0f) / (m + 1.0f);
+  const float z = y * y;
+  return fmuladdT<Fma>(y, detail::polynomial<Fma>(z, detail::kLog2Poly), e);
+}
+
+template <bool Fma>
+inline float exp2ApproxT(float x) {
+  // lp_build_exp2: clamp to [-126.99999, 128] (2^128 is +inf: an overflowing pow stays infinite),
+  // split into integer and fractional parts, 2^ip from exponent bits.
+  if (x > 128.0f) x = 128.0f;
+  if (!(x >= -126.99999f)) x = -126.99999f;
+  const float ip = std::floor(x);
+  const float f = x - ip;
+  const float twoIp = detail::asFloat(static_cast<uint32_t>(static_cast<int>(ip) + 127) << 23);
+  return twoIp * detail::polynomial<Fma>(f, detail::kExp2Poly);
+}
+
+template <bool Fma>
+inline float powT(float x, float y) {
+  // The vertex shader runs with denormals treated as zero (draw_vbo sets DAZ), so a denormal base
+  // takes the x == 0 branch too.
+  if (std::fabs(x) < 1.17549435e-38f) return 0.0f;
+  return exp2ApproxT<Fma>(log2ApproxT<Fma>(x) * y);
+}
 
 // Vertex colour clamp in the draw module (do_clamp_vertex_color, draw_llvm.c). The SSE min/max
 // pair it compiles to turns NaN into 1 (measured: colours from 1/0 attenuation and 0*inf).

@@ -50,7 +50,10 @@ namespace {
 // One interpolated quantity: value(px, py) = fma(dady, py, fma(dadx, px, a0)) at pixel centres.
 struct Plane {
   float a0, dadx, dady;
-  float at(float px, float py) const { return mesa::fmuladd(dady, py, mesa::fmuladd(dadx, px, a0)); }
+  template <bool Fma>
+  float at(float px, float py) const {
+    return mesa::fmuladdT<Fma>(dady, py, mesa::fmuladdT<Fma>(dadx, px, a0));
+  }
 };
 
 // calc_coef4 (lp_state_setup.c): plain float multiplies and subtractions, no FMA.
@@ -73,8 +76,12 @@ struct Edge {
 
 }  // namespace
 
-void rasterTriangle(const RasterState& rs, const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
-                    const ClipVertex& provoking, bool setupFtz) {
+namespace {
+
+// The whole of setup and rasterization, instantiated with and without fused multiply-adds.
+template <bool Fma>
+[[gnu::always_inline]] inline void rasterTriangleT(const RasterState& rs, const ClipVertex& a, const ClipVertex& b,
+                                                   const ClipVertex& c, const ClipVertex& provoking, bool setupFtz) {
   const ClipVertex* v[3] = {&a, &b, &c};
   mesa::DenormalMode::set(setupFtz);
   for (const ClipVertex* p : v)
@@ -161,13 +168,13 @@ void rasterTriangle(const RasterState& rs, const ClipVertex& a, const ClipVertex
         f.x = px;
         f.y = py;
         const float fx = static_cast<float>(px), fy = static_cast<float>(py);
-        f.z = zPlane.at(fx, fy);
+        f.z = zPlane.at<Fma>(fx, fy);
         float col[7];
         if (rs.flat) {
           std::copy(flatColor, flatColor + channels, col);
         } else {
-          const float rw = 1.0f / wPlane.at(fx, fy);
-          for (int ch = 0; ch < channels; ++ch) col[ch] = colorPlanes[ch].at(fx, fy) * rw;
+          const float rw = 1.0f / wPlane.at<Fma>(fx, fy);
+          for (int ch = 0; ch < channels; ++ch) col[ch] = colorPlanes[ch].at<Fma>(fx, fy) * rw;
         }
         for (int ch = 0; ch < 4; ++ch) f.color[ch] = col[ch];
         if (rs.colorSum) {
@@ -179,6 +186,27 @@ void rasterTriangle(const RasterState& rs, const ClipVertex& a, const ClipVertex
       for (int i = 0; i < 3; ++i) row[i] -= e[i].dcdx * one;
     }
   }
+}
+
+
+#if defined(__x86_64__) || defined(__i386__)
+[[gnu::target("fma")]] void rasterTriangleFma(const RasterState& rs, const ClipVertex& a, const ClipVertex& b,
+                                              const ClipVertex& c, const ClipVertex& provoking, bool setupFtz) {
+  rasterTriangleT<true>(rs, a, b, c, provoking, setupFtz);
+}
+#else
+void rasterTriangleFma(const RasterState& rs, const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                       const ClipVertex& provoking, bool setupFtz) {
+  rasterTriangleT<true>(rs, a, b, c, provoking, setupFtz);
+}
+#endif
+
+}  // namespace
+
+void rasterTriangle(const RasterState& rs, const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                    const ClipVertex& provoking, bool setupFtz) {
+  if (mesa::hostHasFma()) rasterTriangleFma(rs, a, b, c, provoking, setupFtz);
+  else rasterTriangleT<false>(rs, a, b, c, provoking, setupFtz);
 }
 
 }  // namespace glff

@@ -4,3 +4,6 @@ target_link_libraries(glff-lecture PRIVATE glff_conformance)
 find_package(nlohmann_json REQUIRED)
 add_executable(glff-diff glff-diff.cpp)
 target_link_libraries(glff-diff PRIVATE glff_conformance nlohmann_json::nlohmann_json)
+
+add_executable(glff-bench glff-bench.cpp)
+target_link_libraries(glff-bench PRIVATE glff_conformance)
