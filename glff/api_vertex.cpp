@@ -49,23 +49,9 @@ void setSecondary(ContextImpl& c, float r, float g, float b) {
 void vertex(ContextImpl& c, float x, float y, float z, float w) {
   // Outside glBegin/glEnd a vertex only sets the current position (Mesa records no error).
   if (!c.insideBeginEnd) return;
-  VertexBatch& b = c.batch;
-  b.x.push_back(x);
-  b.y.push_back(y);
-  b.z.push_back(z);
-  b.w.push_back(w);
-  b.nx.push_back(c.current.normal[0]);
-  b.ny.push_back(c.current.normal[1]);
-  b.nz.push_back(c.current.normal[2]);
-  b.r.push_back(c.current.color[0]);
-  b.g.push_back(c.current.color[1]);
-  b.b.push_back(c.current.color[2]);
-  b.a.push_back(c.current.color[3]);
-  b.sr.push_back(c.current.secondaryColor[0]);
-  b.sg.push_back(c.current.secondaryColor[1]);
-  b.sb.push_back(c.current.secondaryColor[2]);
-  b.edge.push_back(c.current.edgeFlag ? 1 : 0);
-  b.prims.back().count++;
+  const float pos[4] = {x, y, z, w};
+  appendVertex(c, pos, c.current.normal.data(), c.current.color.data(), c.current.secondaryColor.data(),
+               c.current.edgeFlag);
 }
 
 // vbo_merge_draws: only these modes merge, and only after a complete last primitive.
@@ -82,6 +68,38 @@ bool canMerge(const Primitive& p, GLenum mode) {
 
 }  // namespace
 
+void appendVertex(ContextImpl& c, const float pos[4], const float normal[3], const float color[4],
+                  const float secondary[3], bool edgeFlag) {
+  VertexBatch& b = c.batch;
+  b.x.push_back(pos[0]);
+  b.y.push_back(pos[1]);
+  b.z.push_back(pos[2]);
+  b.w.push_back(pos[3]);
+  b.nx.push_back(normal[0]);
+  b.ny.push_back(normal[1]);
+  b.nz.push_back(normal[2]);
+  b.r.push_back(color[0]);
+  b.g.push_back(color[1]);
+  b.b.push_back(color[2]);
+  b.a.push_back(color[3]);
+  b.sr.push_back(secondary[0]);
+  b.sg.push_back(secondary[1]);
+  b.sb.push_back(secondary[2]);
+  b.edge.push_back(edgeFlag ? 1 : 0);
+  b.prims.back().count++;
+}
+
+void beginDraw(ContextImpl& c, GLenum mode, bool indexed) {
+  c.flushVertices();
+  c.batch.prims.push_back(Primitive{mode, c.batch.size(), 0, indexed});
+}
+
+void endDraw(ContextImpl& c) {
+  // A draw call is a draw of its own: the next glBegin does not merge into it.
+  c.mergeable = false;
+  c.flushVertices();
+}
+
 void Context::Begin(GLenum mode) {
   ContextImpl& c = *impl_;
   if (c.insideBeginEnd) {
@@ -96,7 +114,7 @@ void Context::Begin(GLenum mode) {
   c.beginMode = mode;
   VertexBatch& b = c.batch;
   if (c.mergeable && !b.prims.empty() && canMerge(b.prims.back(), mode)) return;
-  b.prims.push_back(Primitive{mode, b.size(), 0});
+  b.prims.push_back(Primitive{mode, b.size(), 0, false});
 }
 
 void Context::End() {

@@ -64,6 +64,15 @@ struct ContextImpl {
   std::string to_string() const;
 };
 
+// Vertex input for the array paths (glDrawArrays, glDrawElements, glArrayElement):
+// beginDraw flushes what is pending and opens a primitive that never merges with another;
+// appendVertex adds one vertex with explicit attributes (glVertex uses the current ones);
+// endDraw closes it. Array draws do not change the current colour, normal or material.
+void beginDraw(ContextImpl& c, GLenum mode, bool indexed);
+void appendVertex(ContextImpl& c, const float pos[4], const float normal[3], const float color[4],
+                  const float secondary[3], bool edgeFlag);
+void endDraw(ContextImpl& c);
+
 // A GL enum's name, for messages ("GL_LIGHT0"); hex when unknown.
 std::string enumName(GLenum e);
 

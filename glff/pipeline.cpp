@@ -27,6 +27,7 @@ namespace {
 // llvmpipe's draw module runs a non-indexed draw in pieces of at most this many vertices
 // (draw_pt_vsplit.c); the clipping decision is made per piece.
 constexpr uint32_t kVsplitMaxVertices = 4096;
+constexpr uint32_t kVsplitIndexedSegment = 1024;
 
 class Assembler {
  public:
@@ -53,13 +54,15 @@ class Assembler {
     }
     if (p.count < first) return;
     const uint32_t count = p.count - (p.count - first) % incr;  // drop an incomplete last primitive
-    if (count <= kVsplitMaxVertices) {
+    indexed_ = p.indexed;
+    const uint32_t maxVertices = p.indexed ? kVsplitIndexedSegment : kVsplitMaxVertices;
+    if (count <= maxVertices) {
       run(p.mode, p.start, count, pipelineNeeded(p.start, count));
       return;
     }
     // Long draws: pieces of `seg` vertices; strips overlap by first - incr, fans and polygons
     // repeat vertex 0 in every piece.
-    const uint32_t seg = kVsplitMaxVertices - (kVsplitMaxVertices - first) % incr;
+    const uint32_t seg = maxVertices - (maxVertices - first) % incr;
     const bool fan = p.mode == GL_TRIANGLE_FAN || p.mode == GL_POLYGON;
     if (!fan) {
       for (uint32_t at = 0;; at += seg - (first - incr)) {
@@ -90,6 +93,7 @@ class Assembler {
   const VertexOutputs& out_;
   const RasterState& rs_;
   ClipWindow window_;
+  bool indexed_ = false;
   // Vertex indices of a fan piece (vertex 0 followed by a window), or null.
   const uint32_t* remap_ = nullptr;
 
@@ -132,11 +136,11 @@ class Assembler {
         break;
       case GL_QUADS:
         for (uint32_t i = 0; i + 3 < n; i += 4) {
-          if (pipeline || ds_.flat) {
+          if (pipeline || ds_.flat || indexed_) {
             tri(i, i + 1, i + 3);
             tri(i + 1, i + 2, i + 3);
           } else {
-            // rect(v0,v1,v2,v0,v2,v3): the diagonal 0-2 of non-indexed smooth draws.
+            // rect(v0,v1,v2,v0,v2,v3): the diagonal 0-2 of non-indexed smooth unclipped draws.
             tri(i, i + 1, i + 2);
             tri(i, i + 2, i + 3);
           }

@@ -132,6 +132,9 @@ struct Primitive {
   GLenum mode;
   uint32_t start;
   uint32_t count;
+  // From glDrawElements/glDrawRangeElements: llvmpipe splits such quads on the 1-3 diagonal and
+  // cuts long draws into 1024-vertex segments (draw_pt_vsplit.c), not 4096.
+  bool indexed = false;
 };
 
 struct VertexBatch {
