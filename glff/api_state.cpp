@@ -685,3 +685,23 @@ std::string enumName(GLenum e) {
 }
 
 }  // namespace glff
+
+namespace glff {
+
+void Context::PolygonMode(GLenum face, GLenum mode) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  if (mode != GL_POINT && mode != GL_LINE && mode != GL_FILL) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  c.flushVertices();
+  if (face != GL_BACK) c.polygon.modeFront = mode;
+  if (face != GL_FRONT) c.polygon.modeBack = mode;
+}
+
+}  // namespace glff

@@ -34,13 +34,17 @@ void interpolate(ClipVertex& out, const ClipVertex& base, const ClipVertex& othe
 }  // namespace
 
 int clipTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v2, uint32_t planes,
-                 const ClipWindow& w, ClipVertex* out) {
+                 const ClipWindow& w, ClipVertex* out, unsigned edges, uint8_t* edgesOut) {
   ClipVertex bufA[kMaxClipVertices], bufB[kMaxClipVertices];
+  uint8_t flagsA[kMaxClipVertices], flagsB[kMaxClipVertices];
   ClipVertex* in = bufA;
   ClipVertex* next = bufB;
+  uint8_t* inFlags = flagsA;
+  uint8_t* nextFlags = flagsB;
   in[0] = v0;
   in[1] = v1;
   in[2] = v2;
+  for (int i = 0; i < 3; ++i) inFlags[i] = (edges >> i) & 1;
   int n = 3;
   for (int bit = 0; bit < 6 && n >= 3; ++bit) {
     if (!(planes & (1u << bit))) continue;
@@ -57,7 +61,10 @@ int clipTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v
       const ClipVertex& cur = in[j];
       const bool prevIn = dp[i] >= 0.0f;
       const bool curIn = dp[j] >= 0.0f;
-      if (prevIn) next[m++] = prev;
+      if (prevIn) {
+        nextFlags[m] = inFlags[i];  // prev -> (cur or the new vertex) keeps the cut edge's flag
+        next[m++] = prev;
+      }
       if (prevIn != curIn) {
         const float dIn = prevIn ? dp[i] : dp[j];
         const float dOut = prevIn ? dp[j] : dp[i];
@@ -69,14 +76,24 @@ int clipTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v
         const ClipVertex& other = outsideBase ? inside : outside;
         // Under the draw module's FTZ (pipeline.cpp) a denormal t is 0.
         const float t = std::fabs(outsideBase ? dOut : dIn) / (dIn - dOut);
-        interpolate(next[m++], base, other, t, w);
+        interpolate(next[m], base, other, t, w);
+        // Either way the new vertex takes the cut edge's flag; leaving a frustum plane its own
+        // edge flag is 0, so the edge along the plane (which starts here) is never drawn;
+        // entering, it takes the outside vertex's edge flag (draw_pipe_clip.c).
+        nextFlags[m] = inFlags[i];
+        next[m].edgeflag = prevIn ? 0 : outside.edgeflag;
+        ++m;
       }
     }
     std::swap(in, next);
+    std::swap(inFlags, nextFlags);
     n = m;
   }
   if (n < 3) return 0;
-  for (int i = 0; i < n; ++i) out[i] = in[i];
+  for (int i = 0; i < n; ++i) {
+    out[i] = in[i];
+    if (edgesOut) edgesOut[i] = inFlags[i];
+  }
   return n;
 }
 

@@ -31,8 +31,8 @@ constexpr uint32_t kVsplitIndexedSegment = 1024;
 
 class Assembler {
  public:
-  Assembler(const DerivedState& ds, const VertexOutputs& out, const RasterState& rs)
-      : ds_(ds), out_(out), rs_(rs) {
+  Assembler(const DerivedState& ds, const VertexBatch& in, const VertexOutputs& out, const RasterState& rs)
+      : ds_(ds), in_(in), out_(out), rs_(rs) {
     for (int i = 0; i < 3; ++i) {
       window_.scale[i] = ds.vpScale[i];
       window_.translate[i] = ds.vpTranslate[i];
@@ -90,6 +90,7 @@ class Assembler {
 
  private:
   const DerivedState& ds_;
+  const VertexBatch& in_;
   const VertexOutputs& out_;
   const RasterState& rs_;
   ClipWindow window_;
@@ -113,13 +114,19 @@ class Assembler {
     for (int s = 0; s < 4; ++s)
       for (int c = 0; c < 4; ++c) v.color[s][c] = out_.color[s][c].empty() ? 0.0f : out_.color[s][c][i];
     v.mask = out_.mask[i];
+    v.edgeflag = in_.edge[i];
   }
 
   // One primitive run: the direct path (lp_setup_vbuf.c) or the draw pipeline
   // (draw_decompose_tmp.h), which decompose quads differently.
   void run(GLenum mode, uint32_t b, uint32_t n, bool pipeline) {
-    auto tri = [&](uint32_t i0, uint32_t i1, uint32_t i2) {
-      triangle(index(b, i0), index(b, i1), index(b, i2), pipeline);
+    // Unfilled polygons always go through the draw pipeline (draw_need_pipeline).
+    if (mode >= GL_TRIANGLES) pipeline |= rs_.unfilled;
+    // Edge flags of each decomposed triangle (bit i: edge v_i -> v_i+1 is a polygon edge), as
+    // draw_decompose_tmp.h sets them; only unfilled polygons read them.
+    constexpr unsigned kE0 = 1, kE1 = 2, kE2 = 4;
+    auto tri = [&](uint32_t i0, uint32_t i1, uint32_t i2, unsigned edges = 7u) {
+      triangle(index(b, i0), index(b, i1), index(b, i2), pipeline, edges);
     };
     switch (mode) {
       case GL_TRIANGLES:
@@ -132,13 +139,13 @@ class Assembler {
         for (uint32_t i = 2; i < n; ++i) tri(0, i - 1, i);
         break;
       case GL_POLYGON:
-        for (uint32_t i = 2; i < n; ++i) tri(i - 1, i, 0);
+        for (uint32_t i = 2; i < n; ++i) tri(i - 1, i, 0, kE0 | (i == 2 ? kE2 : 0) | (i == n - 1 ? kE1 : 0));
         break;
       case GL_QUADS:
         for (uint32_t i = 0; i + 3 < n; i += 4) {
           if (pipeline || ds_.flat || indexed_) {
-            tri(i, i + 1, i + 3);
-            tri(i + 1, i + 2, i + 3);
+            tri(i, i + 1, i + 3, kE0 | kE2);
+            tri(i + 1, i + 2, i + 3, kE0 | kE1);
           } else {
             // rect(v0,v1,v2,v0,v2,v3): the diagonal 0-2 of non-indexed smooth unclipped draws.
             tri(i, i + 1, i + 2);
@@ -149,8 +156,8 @@ class Assembler {
       case GL_QUAD_STRIP:
         for (uint32_t i = 0; i + 3 < n; i += 2) {
           if (pipeline) {
-            tri(i + 2, i, i + 3);
-            tri(i, i + 1, i + 3);
+            tri(i + 2, i, i + 3, kE0 | kE2);
+            tri(i, i + 1, i + 3, kE0 | kE1);
           } else {
             tri(i, i + 1, i + 3);
             tri(i + 2, i, i + 3);
@@ -171,7 +178,7 @@ class Assembler {
     }
   }
 
-  void triangle(uint32_t i0, uint32_t i1, uint32_t i2, bool pipeline) {
+  void triangle(uint32_t i0, uint32_t i1, uint32_t i2, bool pipeline, unsigned edges) {
     ClipVertex v[3];
     vertex(i0, v[0]);
     vertex(i1, v[1]);
@@ -183,23 +190,31 @@ class Assembler {
     const uint32_t orMask = v[0].mask | v[1].mask | v[2].mask;
     if (v[0].mask & v[1].mask & v[2].mask) return;  // wholly outside one plane
     if (orMask == 0) {
-      pipelineTriangle(v[0], v[1], v[2], v[2]);
+      pipelineTriangle(v[0], v[1], v[2], v[2], edges);
       return;
     }
     ClipVertex poly[kMaxClipVertices];
-    const int n = clipTriangle(v[0], v[1], v[2], orMask, window_, poly);
+    uint8_t polyEdges[kMaxClipVertices];
+    const int n = clipTriangle(v[0], v[1], v[2], orMask, window_, poly, edges, polyEdges);
     // The clipped polygon is emitted as a fan whose last vertex is poly[0]; flat shading copies
-    // the original provoking vertex's colours to it.
-    for (int i = 2; i < n; ++i) pipelineTriangle(poly[i - 1], poly[i], poly[0], v[2]);
+    // the original provoking vertex's colours to it. Fan triangle i keeps the polygon edge
+    // poly[i-1] -> poly[i]; only the first has poly[0] -> poly[1], only the last poly[n-1] -> poly[0].
+    for (int i = 2; i < n; ++i) {
+      const unsigned e = (polyEdges[i - 1] ? 1u : 0u) | (i == n - 1 && polyEdges[n - 1] ? 2u : 0u) |
+                         (i == 2 && polyEdges[0] ? 4u : 0u);
+      pipelineTriangle(poly[i - 1], poly[i], poly[0], v[2], e);
+    }
   }
 
   // A triangle leaving the draw pipeline: its cull stage (float determinant) runs before
-  // llvmpipe's own fixed-point cull (draw_pipe_cull.c).
-  void pipelineTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, const ClipVertex& prov) {
+  // llvmpipe's own fixed-point cull (draw_pipe_cull.c); unfilled polygons then go through the
+  // twoside, flatshade and unfilled stages (draw_pipe_twoside.c, _flatshade.c, _unfilled.c).
+  void pipelineTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, const ClipVertex& prov,
+                        unsigned edges) {
+    const float ex = a.win[0] - c.win[0], ey = a.win[1] - c.win[1];
+    const float fx = b.win[0] - c.win[0], fy = b.win[1] - c.win[1];
+    const float det = ex * fy - ey * fx;
     if (rs_.cullEnabled) {
-      const float ex = a.win[0] - c.win[0], ey = a.win[1] - c.win[1];
-      const float fx = b.win[0] - c.win[0], fy = b.win[1] - c.win[1];
-      const float det = ex * fy - ey * fx;
       const unsigned cullBits = rs_.cullFace == GL_FRONT ? 1u : rs_.cullFace == GL_BACK ? 2u : 3u;
       if (det != 0.0f) {
         const bool ccw = det < 0.0f;
@@ -209,7 +224,50 @@ class Assembler {
         return;  // zero area counts as back-facing
       }
     }
-    rasterTriangle(rs_, a, b, c, prov, /*setupFtz=*/false);
+    if (!rs_.unfilled) {
+      rasterTriangle(rs_, a, b, c, prov, /*setupFtz=*/false);
+      return;
+    }
+    unfilledTriangle(a, b, c, prov, edges, det);
+  }
+
+  void unfilledTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, const ClipVertex& prov,
+                        unsigned edges, float det) {
+    ClipVertex v[3] = {a, b, c};
+    // twoside: back-facing by the float determinant (det * sign < 0, sign -1 for CCW fronts;
+    // zero counts as front), the back colours replace the front ones.
+    if (rs_.twoSide && det * (rs_.frontCcw ? -1.0f : 1.0f) < 0.0f)
+      for (ClipVertex& x : v) {
+        std::memcpy(x.color[kFrontPrimary], x.color[kBackPrimary], sizeof x.color[0]);
+        std::memcpy(x.color[kFrontSecondary], x.color[kBackSecondary], sizeof x.color[0]);
+      }
+    // flatshade: every vertex takes the provoking vertex's colours (after twoside).
+    if (rs_.flat) {
+      ClipVertex p = prov;
+      if (rs_.twoSide && det * (rs_.frontCcw ? -1.0f : 1.0f) < 0.0f) {
+        std::memcpy(p.color[kFrontPrimary], p.color[kBackPrimary], sizeof p.color[0]);
+        std::memcpy(p.color[kFrontSecondary], p.color[kBackSecondary], sizeof p.color[0]);
+      }
+      for (ClipVertex& x : v) std::memcpy(x.color, p.color, sizeof x.color);
+    }
+    // The mode: det < 0 is counter-clockwise; zero area takes the back face's mode.
+    const bool front = det != 0.0f && ((det < 0.0f) == rs_.frontCcw);
+    const GLenum mode = front ? rs_.modeFront : rs_.modeBack;
+    if (mode == GL_FILL) {
+      RasterState filled = rs_;
+      filled.twoSide = false;  // draw's twoside stage has already chosen the colours
+      rasterTriangle(filled, v[0], v[1], v[2], v[2], /*setupFtz=*/false);
+    } else if (mode == GL_LINE) {
+      // Each edge needs its polygon-edge flag and its start vertex's edge flag; the order and
+      // direction (2->0, 0->1, 1->2) decide the diamond rule and the interpolation base.
+      if ((edges & 4) && v[2].edgeflag) rasterLine(rs_, v[2], v[0]);
+      if ((edges & 1) && v[0].edgeflag) rasterLine(rs_, v[0], v[1]);
+      if ((edges & 2) && v[1].edgeflag) rasterLine(rs_, v[1], v[2]);
+    } else {
+      if ((edges & 1) && v[0].edgeflag) rasterPoint(rs_, v[0]);
+      if ((edges & 2) && v[1].edgeflag) rasterPoint(rs_, v[1]);
+      if ((edges & 4) && v[2].edgeflag) rasterPoint(rs_, v[2]);
+    }
   }
 
   void point(uint32_t i) const {
@@ -261,7 +319,7 @@ void drawBatch(ContextImpl& ctx) {
   viewportAndClipMask(ds, out, n);
 
   const RasterState rs = makeRasterState(ctx, ds);
-  Assembler assembler(ds, out, rs);
+  Assembler assembler(ds, batch, out, rs);
   for (const Primitive& p : batch.prims) assembler.draw(p);
   batch.clear();
 }

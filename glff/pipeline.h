@@ -28,6 +28,7 @@ struct ClipVertex {
   float win[4];    // x, y, z, 1/w
   float color[4][4];
   uint32_t mask;
+  uint8_t edgeflag;  // glEdgeFlag: may an unfilled polygon draw the edge that starts here
 };
 
 struct RasterState;  // raster.h

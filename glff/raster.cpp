@@ -42,6 +42,11 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
   rs.depthWrite = ctx.depth.writeMask;
   rs.pointSize = ctx.pointSize;
   rs.lineWidth = ctx.lineWidth;
+  rs.modeFront = ctx.polygon.modeFront;
+  rs.modeBack = ctx.polygon.modeBack;
+  if (rs.cullEnabled && rs.cullFace == GL_BACK) rs.modeBack = rs.modeFront;
+  if (rs.cullEnabled && rs.cullFace == GL_FRONT) rs.modeFront = rs.modeBack;
+  rs.unfilled = rs.modeFront != GL_FILL || rs.modeBack != GL_FILL;
   return rs;
 }
 

@@ -22,6 +22,10 @@ struct RasterState {
   bool depthWrite = true;
   float pointSize = 1.0f;
   float lineWidth = 1.0f;
+  // glPolygonMode per face after st's rule that a culled face takes the other face's mode
+  // (st_atom_rasterizer.c); `unfilled` when either is not GL_FILL, which forces the draw pipeline.
+  GLenum modeFront = GL_FILL, modeBack = GL_FILL;
+  bool unfilled = false;
 };
 
 RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds);
