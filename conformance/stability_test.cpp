@@ -236,6 +236,7 @@ void randomState(GL& gl, uint32_t seed) {
 struct Measured {
   double glffErr = 0, mesaErr = 0;
   int nonFinite = 0, bitDiffs = 0, compared = 0;
+  int undefined = 0;  // channels whose exact value is not a number (0/0, inf*0)
 };
 
 Measured measure(const Case& cs) {
@@ -274,7 +275,10 @@ Measured measure(const Case& cs) {
                     exact[k].front[c]);
       ++m.compared;
       const double e = exact[k].front[c];
-      if (!std::isfinite(e)) continue;  // the exact value is undefined (0/0): nothing to measure
+      if (!std::isfinite(e)) {  // the exact value is undefined (0/0): nothing to measure
+        ++m.undefined;
+        continue;
+      }
       m.glffErr = std::max(m.glffErr, std::fabs(g - e));
       m.mesaErr = std::max(m.mesaErr, std::fabs(r - e));
     }
@@ -310,8 +314,9 @@ int main(int argc, char** argv) {
       randomBitDiffs += m.bitDiffs;
       randomCompared += m.compared;
     } else if (markdown) {
-      std::printf("| %s | %.3g | %.3g | %d/%d |\n", cs.name.c_str(), m.glffErr, m.mesaErr, m.compared - m.bitDiffs,
-                  m.compared);
+      std::string note = m.undefined ? " (" + std::to_string(m.undefined) + " channels undefined)" : "";
+      std::printf("| %s%s | %.3g | %.3g | %d/%d |\n", cs.name.c_str(), note.c_str(), m.glffErr, m.mesaErr,
+                  m.compared - m.bitDiffs, m.compared);
     } else {
       std::printf("%-52s glff %.3g  Mesa %.3g  identical %d/%d%s\n", cs.name.c_str(), m.glffErr, m.mesaErr,
                   m.compared - m.bitDiffs, m.compared, m.nonFinite ? "  NON-FINITE" : "");
