@@ -23,3 +23,11 @@ if(GLFF_BUILD_CONFORMANCE)
     ${CMAKE_SOURCE_DIR}/conformance/scenes)
   set_tests_properties(html_report PROPERTIES SKIP_RETURN_CODE 77)
 endif()
+if(GLFF_BUILD_CONFORMANCE)
+  add_test(NAME shard_merge COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/shard_merge_test.sh $<TARGET_FILE:glff-diff>
+    ${CMAKE_SOURCE_DIR}/conformance/scenes)
+endif()
+if(GLFF_BUILD_CONFORMANCE)
+  add_test(NAME diff_exit_status COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/diff_exit_test.sh $<TARGET_FILE:glff-diff>
+    ${CMAKE_SOURCE_DIR}/conformance/scenes)
+endif()
