@@ -48,6 +48,6 @@ struct Fragment {
   float z;        // window z before clamping
   float color[4];
 };
-void writeFragment(const RasterState& rs, const Fragment& f);
-
 }  // namespace glff
+
+#include "fragment_ops.h"
