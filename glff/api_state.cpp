@@ -4,6 +4,7 @@
 // lenient than the spec (glLightf with a vector parameter reads one value and zeros).
 #include <algorithm>
 #include <cmath>
+#include <initializer_list>
 #include <map>
 
 #include "context_impl.h"
@@ -102,8 +103,7 @@ void setCapability(ContextImpl& c, GLenum cap, bool on) {
   *p = on;
   auto it = storedOnlyCaps().find(cap);
   if (on && it != storedOnlyCaps().end()) {
-    std::string what = std::string("glEnable(") + it->second + ")";
-    warnUnimplemented(what.c_str());
+    warnOnce(std::string("glEnable(") + it->second + ") is recorded but has no effect yet");
   }
   // Enabling colour material copies the current colour at once (_mesa_set_enable).
   if (cap == GL_COLOR_MATERIAL && on) c.updateColorMaterial();
@@ -245,7 +245,8 @@ void materialfv(ContextImpl& c, GLenum face, GLenum pname, const GLfloat* params
       c.setError(GL_INVALID_ENUM);
       return;
   }
-  if (c.insideBeginEnd) warnUnimplemented("glMaterial between glBegin and glEnd (applied to the whole batch)");
+  if (c.insideBeginEnd)
+    warnOnce("glMaterial between glBegin and glEnd applies to the whole pending batch, not per vertex (not implemented yet)");
   c.flushVertices();
   const auto tracked = c.lighting.trackedMask();
   for (int f = 0; f < 2; ++f) {
@@ -258,6 +259,19 @@ void materialfv(ContextImpl& c, GLenum face, GLenum pname, const GLfloat* params
     if (b & kMatSpecular) std::copy(params, params + 4, m.specular.begin());
     if (b & kMatEmission) std::copy(params, params + 4, m.emission.begin());
   }
+}
+
+// A setter's common shape: Mesa returns early when the value does not change, and flushes pending
+// vertices (FLUSH_VERTICES) before it does.
+template <class T>
+void setState(ContextImpl& c, T& field, T value) {
+  if (field == value) return;
+  c.flushVertices();
+  field = value;
+}
+
+bool oneOf(GLenum v, std::initializer_list<GLenum> allowed) {
+  return std::find(allowed.begin(), allowed.end(), v) != allowed.end();
 }
 
 bool isColorParam(GLenum pname) {
@@ -441,57 +455,35 @@ void Context::GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
 void Context::ShadeModel(GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  if (mode != GL_FLAT && mode != GL_SMOOTH) {
-    c.setError(GL_INVALID_ENUM);
-    return;
-  }
-  if (c.lighting.shadeModel == mode) return;
-  c.flushVertices();
-  c.lighting.shadeModel = mode;
+  if (!oneOf(mode, {GL_FLAT, GL_SMOOTH})) return c.setError(GL_INVALID_ENUM);
+  setState(c, c.lighting.shadeModel, mode);
 }
 
 void Context::CullFace(GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  if (mode != GL_FRONT && mode != GL_BACK && mode != GL_FRONT_AND_BACK) {
-    c.setError(GL_INVALID_ENUM);
-    return;
-  }
-  if (c.polygon.cullFace == mode) return;
-  c.flushVertices();
-  c.polygon.cullFace = mode;
+  if (!oneOf(mode, {GL_FRONT, GL_BACK, GL_FRONT_AND_BACK})) return c.setError(GL_INVALID_ENUM);
+  setState(c, c.polygon.cullFace, mode);
 }
 
 void Context::FrontFace(GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  if (mode != GL_CW && mode != GL_CCW) {
-    c.setError(GL_INVALID_ENUM);
-    return;
-  }
-  if (c.polygon.frontFace == mode) return;
-  c.flushVertices();
-  c.polygon.frontFace = mode;
+  if (!oneOf(mode, {GL_CW, GL_CCW})) return c.setError(GL_INVALID_ENUM);
+  setState(c, c.polygon.frontFace, mode);
 }
 
 void Context::DepthFunc(GLenum func) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  if (func < GL_NEVER || func > GL_ALWAYS) {
-    c.setError(GL_INVALID_ENUM);
-    return;
-  }
-  if (c.depth.func == func) return;
-  c.flushVertices();
-  c.depth.func = func;
+  if (!oneOf(func, {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS})) return c.setError(GL_INVALID_ENUM);
+  setState(c, c.depth.func, func);
 }
 
 void Context::DepthMask(GLboolean flag) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  if (c.depth.writeMask == (flag != GL_FALSE)) return;
-  c.flushVertices();
-  c.depth.writeMask = flag != GL_FALSE;
+  setState(c, c.depth.writeMask, flag != GL_FALSE);
 }
 
 void Context::ClearDepth(GLclampd depth) {

@@ -92,12 +92,15 @@ std::string ContextImpl::to_string() const {
   return s.str();
 }
 
-void warnUnimplemented(const char* name) {
+void warnOnce(const std::string& message) {
   static std::mutex mu;
   static std::set<std::string> warned;
   std::lock_guard<std::mutex> lock(mu);
-  if (warned.insert(name).second)
-    std::fprintf(stderr, "glff: warning: %s is not implemented; it records GL_INVALID_OPERATION\n", name);
+  if (warned.insert(message).second) std::fprintf(stderr, "glff: warning: %s\n", message.c_str());
+}
+
+void warnUnimplemented(const char* name) {
+  warnOnce(std::string(name) + " is not implemented; it records GL_INVALID_OPERATION");
 }
 
 Context::Context(const ContextConfig& config) : impl_(std::make_unique<ContextImpl>()) {
@@ -149,32 +152,33 @@ const uint32_t* Context::depthBuffer() {
   return impl_->fb.hasDepth() ? impl_->fb.depth.data() : nullptr;
 }
 
-void Context::readRGBA8(uint8_t* dst, bool yUp) {
-  impl_->flushVertices();
-  const Framebuffer& fb = impl_->fb;
+namespace {
+
+// Copies the colour buffer out as T per channel, converting each stored channel with `convert`.
+template <class T, class Convert>
+void readColor(ContextImpl& c, T* dst, bool yUp, Convert convert) {
+  c.flushVertices();
+  const Framebuffer& fb = c.fb;
   for (int row = 0; row < fb.height; ++row) {
     const int src = yUp ? fb.height - 1 - row : row;
-    uint8_t* out = dst + static_cast<size_t>(row) * fb.width * 4;
-    for (int x = 0; x < fb.width; ++x) {
-      const size_t i = (static_cast<size_t>(src) * fb.width + x) * 4;
-      for (int c = 0; c < 4; ++c)
-        out[x * 4 + c] = fb.storage == ColorStorage::Unorm8 ? fb.color8[i + c] : mesa::floatToUnorm8(fb.colorF[i + c]);
-    }
+    T* out = dst + static_cast<size_t>(row) * fb.width * 4;
+    for (size_t i = 0; i < static_cast<size_t>(fb.width) * 4; ++i) out[i] = convert(static_cast<size_t>(src) * fb.width * 4 + i);
   }
 }
 
-void Context::readRGBAFloat(float* dst, bool yUp) {
-  impl_->flushVertices();
+}  // namespace
+
+void Context::readRGBA8(uint8_t* dst, bool yUp) {
   const Framebuffer& fb = impl_->fb;
-  for (int row = 0; row < fb.height; ++row) {
-    const int src = yUp ? fb.height - 1 - row : row;
-    float* out = dst + static_cast<size_t>(row) * fb.width * 4;
-    for (int x = 0; x < fb.width; ++x) {
-      const size_t i = (static_cast<size_t>(src) * fb.width + x) * 4;
-      for (int c = 0; c < 4; ++c)
-        out[x * 4 + c] = fb.storage == ColorStorage::Float ? fb.colorF[i + c] : fb.color8[i + c] / 255.0f;
-    }
-  }
+  readColor(*impl_, dst, yUp, [&fb](size_t i) {
+    return fb.storage == ColorStorage::Unorm8 ? fb.color8[i] : mesa::floatToUnorm8(fb.colorF[i]);
+  });
+}
+
+void Context::readRGBAFloat(float* dst, bool yUp) {
+  const Framebuffer& fb = impl_->fb;
+  readColor(*impl_, dst, yUp,
+            [&fb](size_t i) { return fb.storage == ColorStorage::Float ? fb.colorF[i] : fb.color8[i] / 255.0f; });
 }
 
 void Context::setFlushCallback(std::function<void()> onFlush) { impl_->onFlush = std::move(onFlush); }

@@ -72,5 +72,7 @@ const char* version();
 
 // Prints "glff: warning: <name> is not implemented ..." once per name per process.
 void warnUnimplemented(const char* name);
+// Prints "glff: warning: <message>" once per message per process.
+void warnOnce(const std::string& message);
 
 }  // namespace glff
