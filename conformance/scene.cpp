@@ -217,19 +217,21 @@ namespace {
 int editDistance(std::string_view a, std::string_view b, int limit) {
   const size_t n = a.size(), m = b.size();
   if (static_cast<int>(n > m ? n - m : m - n) > limit) return limit + 1;
-  std::vector<int> prev(m + 1), cur(m + 1);
+  constexpr size_t kMax = 96;
+  if (n >= kMax || m >= kMax) return limit + 1;
+  int prev[kMax], cur[kMax];
   for (size_t j = 0; j <= m; ++j) prev[j] = static_cast<int>(j);
   for (size_t i = 1; i <= n; ++i) {
     cur[0] = static_cast<int>(i);
     int best = cur[0];
+    const int ca = std::tolower(static_cast<unsigned char>(a[i - 1]));
     for (size_t j = 1; j <= m; ++j) {
-      const bool same = std::tolower(static_cast<unsigned char>(a[i - 1])) ==
-                        std::tolower(static_cast<unsigned char>(b[j - 1]));
+      const bool same = ca == std::tolower(static_cast<unsigned char>(b[j - 1]));
       cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (same ? 0 : 1)});
       best = std::min(best, cur[j]);
     }
     if (best > limit) return limit + 1;
-    std::swap(prev, cur);
+    std::copy(cur, cur + m + 1, prev);
   }
   return prev[m];
 }
@@ -237,7 +239,7 @@ int editDistance(std::string_view a, std::string_view b, int limit) {
 template <class Range>
 void bestMatch(std::string_view name, const Range& cands, int& bestD, std::string& best) {
   const int len = static_cast<int>(name.size());
-  const int limit = len <= 3 ? 1 : len <= 8 ? 2 : 3;
+  const int limit = len <= 2 ? 0 : len <= 4 ? 1 : len <= 8 ? 2 : 3;
   for (const auto& c : cands) {
     std::string_view cv(c);
     if (cv == name) continue;
@@ -667,8 +669,8 @@ IntRange rangeOf(BaseType t) {
 
 std::string fmtG(double d) {
   char buf[64];
-  std::snprintf(buf, sizeof buf, "%.17g", d);
-  return buf;
+  auto r = std::to_chars(buf, buf + sizeof buf, d);
+  return std::string(buf, r.ptr);
 }
 
 // ================================================================================= printing ===
@@ -841,6 +843,11 @@ class Parser {
 
   // ------------------------------------------------------------------------- suggestions ----
   std::string suggestValue(const std::string& name) {
+    const std::string key = "v:" + name;
+    if (auto it = suggestCache_.find(key); it != suggestCache_.end()) return it->second;
+    return suggestCache_[key] = suggestValueUncached(name);
+  }
+  std::string suggestValueUncached(const std::string& name) {
     int bestD = 1 << 20;
     std::string best;
     if (name.size() > 64) return "";
@@ -855,6 +862,11 @@ class Parser {
     return best;
   }
   std::string suggestFunc(const std::string& name) {
+    const std::string key = "f:" + name;
+    if (auto it = suggestCache_.find(key); it != suggestCache_.end()) return it->second;
+    return suggestCache_[key] = suggestFuncUncached(name);
+  }
+  std::string suggestFuncUncached(const std::string& name) {
     int bestD = 1 << 20;
     std::string best;
     if (name.size() > 64) return "";
@@ -1776,10 +1788,7 @@ class Parser {
   };
   static constexpr int kMaxDepth = 256;
 
-  Val expr() {
-    DepthGuard g(*this);
-    return bitOr();
-  }
+  Val expr() { return bitOr(); }
 
   Val bitOr() {
     Val l = bitXor();
@@ -2124,6 +2133,7 @@ class Parser {
   std::unordered_map<std::string, Sym> syms_;
   bool sawStatement_ = false;
   int depth_ = 0;
+  std::unordered_map<std::string, std::string> suggestCache_;
   size_t totalArray_ = 0;
   int unpackAlign_ = 4, packAlign_ = 4;
   bool unpackSpecial_ = false, packSpecial_ = false;

@@ -31,3 +31,17 @@ if(GLFF_BUILD_CONFORMANCE)
   add_test(NAME diff_exit_status COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/diff_exit_test.sh $<TARGET_FILE:glff-diff>
     ${CMAKE_SOURCE_DIR}/conformance/scenes)
 endif()
+
+# The scene-file parser: grammar, values, errors with file:line:column, did-you-mean, the dump
+# round trip, and replay through the call table generated from gl_entry_points.def.
+if(GLFF_BUILD_CONFORMANCE)
+  add_executable(scene_test scene_test.cpp fuzz/fuzz_scene.cpp)
+  target_link_libraries(scene_test PRIVATE glff_scene GTest::gtest_main)
+  gtest_discover_tests(scene_test DISCOVERY_TIMEOUT 60)
+  # A short mutation-fuzz run of the parser (fuzz/fuzz_driver.cpp; fuzz/fuzz_scene.cpp is also a
+  # libFuzzer target when built with clang: clang++ -fsanitize=fuzzer,address,undefined).
+  add_executable(fuzz_scene_driver fuzz/fuzz_driver.cpp fuzz/fuzz_scene.cpp)
+  target_link_libraries(fuzz_scene_driver PRIVATE glff_scene)
+  add_test(NAME fuzz_scene_parser COMMAND fuzz_scene_driver 20000 1 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scene-corpus/ex1.scene
+    ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scene-corpus/seed0.scene)
+endif()

@@ -377,7 +377,9 @@ void printTable(const json& scenes, bool onlyProblems) {
                 r.value("differing_pixels", 0), r.value("pixels_off_by_more_than_1", 0), r.value("max_difference", 0),
                 psnr, r.value("coverage_mismatches", 0), r["ms"].value("mesa_render", 0.0),
                 r["ms"].value("glff_render", 0.0));
-    if (st != "pass" && !r.value("detail", "").empty()) std::printf("    %s\n", r.value("detail", "").c_str());
+    const bool detailIsDiagnostic = !r["diagnostics"].empty() && r["diagnostics"][0] == r.value("detail", "");
+    if (st != "pass" && !r.value("detail", "").empty() && !detailIsDiagnostic)
+      std::printf("    %s\n", r.value("detail", "").c_str());
     for (const auto& d : r["diagnostics"]) std::printf("    %s\n", d.get<std::string>().c_str());
   }
 }
