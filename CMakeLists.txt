@@ -13,7 +13,8 @@ if(NOT CMAKE_BUILD_TYPE)
 endif()
 
 include(GNUInstallDirs)
-find_package(OpenGL REQUIRED COMPONENTS OpenGL)  # only for <GL/gl.h>; glff never links libGL
+# Only the GL headers (<GL/gl.h>, from mesa-common-dev); glff never links libGL.
+find_path(GLFF_GL_INCLUDE_DIR GL/gl.h REQUIRED)
 
 # Warnings and floating-point flags for every glff target, in one place.
 #  -ffp-contract=off: Mesa rounds a*b+c twice where it does not ask for a fused multiply-add;

@@ -1,5 +1,6 @@
 add_executable(glff-lecture lecture.cpp)
 target_link_libraries(glff-lecture PRIVATE glff_conformance)
+target_compile_definitions(glff-lecture PRIVATE GLFF_SCENE_DIR="${CMAKE_SOURCE_DIR}/conformance/scenes")
 
 find_package(nlohmann_json REQUIRED)
 add_executable(glff-diff glff-diff.cpp)
