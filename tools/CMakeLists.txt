@@ -8,3 +8,6 @@ target_link_libraries(glff-diff PRIVATE glff_conformance nlohmann_json::nlohmann
 
 add_executable(glff-bench glff-bench.cpp)
 target_link_libraries(glff-bench PRIVATE glff_conformance)
+
+add_executable(glff-explain glff-explain.cpp)
+target_link_libraries(glff-explain PRIVATE glff_conformance)
