@@ -33,9 +33,7 @@ bool equal4(const Vec4& a, const GLfloat* b) { return a[0] == b[0] && a[1] == b[
 // Valid GL 1.x capabilities that glff stores but does not act on yet; enabling one warns once.
 const std::map<GLenum, const char*>& storedOnlyCaps() {
   static const std::map<GLenum, const char*> caps = {
-      {GL_ALPHA_TEST, "GL_ALPHA_TEST"},
       {GL_AUTO_NORMAL, "GL_AUTO_NORMAL"},
-      {GL_BLEND, "GL_BLEND"},
       {GL_CLIP_PLANE0, "GL_CLIP_PLANE0"},
       {GL_CLIP_PLANE1, "GL_CLIP_PLANE1"},
       {GL_CLIP_PLANE2, "GL_CLIP_PLANE2"},
@@ -86,6 +84,8 @@ bool* capability(ContextImpl& c, GLenum cap) {
     case GL_DEPTH_TEST: return &c.depth.test;
     case GL_SCISSOR_TEST: return &c.scissor.enabled;
     case GL_DITHER: return &c.dither;
+    case GL_BLEND: return &c.colorOps.blend;
+    case GL_ALPHA_TEST: return &c.colorOps.alphaTest;
   }
   if (storedOnlyCaps().count(cap)) return &c.storedCaps[cap];
   return nullptr;
@@ -520,12 +520,18 @@ void Context::Clear(GLbitfield mask) {
     if (fb.storage == ColorStorage::Unorm8) {
       uint8_t px[4];
       for (int i = 0; i < 4; ++i) px[i] = mesa::clearColorUnorm8(c.clearColor[i]);
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x) std::copy(px, px + 4, &fb.color8[(static_cast<size_t>(y) * fb.width + x) * 4]);
-    } else {
+      // glClear honours the colour mask (GL 1.5 section 4.2.3).
+      const auto& mask = c.colorOps.colorMask;
       for (int y = y0; y < y1; ++y)
         for (int x = x0; x < x1; ++x)
-          std::copy(c.clearColor.begin(), c.clearColor.end(), &fb.colorF[(static_cast<size_t>(y) * fb.width + x) * 4]);
+          for (int ch = 0; ch < 4; ++ch)
+            if (mask[ch]) fb.color8[(static_cast<size_t>(y) * fb.width + x) * 4 + ch] = px[ch];
+    } else {
+      const auto& mask = c.colorOps.colorMask;
+      for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+          for (int ch = 0; ch < 4; ++ch)
+            if (mask[ch]) fb.colorF[(static_cast<size_t>(y) * fb.width + x) * 4 + ch] = c.clearColor[ch];
     }
   }
   if ((mask & GL_DEPTH_BUFFER_BIT) && fb.hasDepth() && c.depth.writeMask) {
@@ -694,6 +700,78 @@ void Context::PolygonMode(GLenum face, GLenum mode) {
   c.flushVertices();
   if (face != GL_BACK) c.polygon.modeFront = mode;
   if (face != GL_FRONT) c.polygon.modeBack = mode;
+}
+
+}  // namespace glff
+
+namespace glff {
+
+namespace {
+
+// Every factor is valid on both sides: Mesa accepts GL_SRC_ALPHA_SATURATE as a destination
+// factor too (blend.c validate_blend_factors, GL 1.4 and later).
+bool isBlendFactor(GLenum f) {
+  switch (f) {
+    case GL_ZERO: case GL_ONE: case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR: case GL_DST_COLOR:
+    case GL_ONE_MINUS_DST_COLOR: case GL_SRC_ALPHA: case GL_ONE_MINUS_SRC_ALPHA: case GL_DST_ALPHA:
+    case GL_ONE_MINUS_DST_ALPHA: case GL_CONSTANT_COLOR: case GL_ONE_MINUS_CONSTANT_COLOR:
+    case GL_CONSTANT_ALPHA: case GL_ONE_MINUS_CONSTANT_ALPHA: case GL_SRC_ALPHA_SATURATE:
+      return true;
+    default:
+      return false;
+  }
+}
+
+bool isBlendEquation(GLenum e) {
+  return e == GL_FUNC_ADD || e == GL_FUNC_SUBTRACT || e == GL_FUNC_REVERSE_SUBTRACT || e == GL_MIN || e == GL_MAX;
+}
+
+}  // namespace
+
+void Context::BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (!isBlendFactor(srcRGB) || !isBlendFactor(dstRGB) || !isBlendFactor(srcAlpha) || !isBlendFactor(dstAlpha))
+    return c.setError(GL_INVALID_ENUM);
+  ColorOps& o = c.colorOps;
+  if (o.srcRGB == srcRGB && o.dstRGB == dstRGB && o.srcAlpha == srcAlpha && o.dstAlpha == dstAlpha) return;
+  c.flushVertices();
+  o.srcRGB = srcRGB;
+  o.dstRGB = dstRGB;
+  o.srcAlpha = srcAlpha;
+  o.dstAlpha = dstAlpha;
+}
+
+void Context::BlendFunc(GLenum sfactor, GLenum dfactor) { BlendFuncSeparate(sfactor, dfactor, sfactor, dfactor); }
+
+void Context::BlendEquation(GLenum mode) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (!isBlendEquation(mode)) return c.setError(GL_INVALID_ENUM);
+  if (c.colorOps.equationRGB == mode && c.colorOps.equationAlpha == mode) return;
+  c.flushVertices();
+  c.colorOps.equationRGB = c.colorOps.equationAlpha = mode;
+}
+
+void Context::BlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  setState(c, c.colorOps.blendColor, Vec4{r, g, b, a});
+}
+
+void Context::AlphaFunc(GLenum func, GLclampf ref) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (func < GL_NEVER || func > GL_ALWAYS) return c.setError(GL_INVALID_ENUM);
+  c.flushVertices();
+  c.colorOps.alphaFunc = func;
+  c.colorOps.alphaRef = std::clamp(ref, 0.0f, 1.0f);  // glAlphaFunc clamps the reference (alpha.c)
+}
+
+void Context::ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  setState(c, c.colorOps.colorMask, std::array<bool, 4>{r != 0, g != 0, b != 0, a != 0});
 }
 
 }  // namespace glff

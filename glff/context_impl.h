@@ -22,6 +22,7 @@ struct ContextImpl {
   Polygon polygon;
   DepthState depth;
   Scissor scissor;
+  ColorOps colorOps;
   Current current;
   Vec4 clearColor{0, 0, 0, 0};
   bool dither = true;  // stored for glIsEnabled; neither llvmpipe nor softpipe dithers

@@ -40,6 +40,7 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
   rs.depthTest = ctx.depth.test && ctx.fb.hasDepth();
   rs.depthFunc = ctx.depth.func;
   rs.depthWrite = ctx.depth.writeMask;
+  rs.colorOps = ctx.colorOps;
   rs.pointSize = ctx.pointSize;
   rs.lineWidth = ctx.lineWidth;
   rs.modeFront = ctx.polygon.modeFront;

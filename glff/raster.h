@@ -3,6 +3,7 @@
 #pragma once
 
 #include "framebuffer.h"
+#include "state.h"
 #include "pipeline.h"
 
 namespace glff {
@@ -20,6 +21,7 @@ struct RasterState {
   bool depthTest = false;
   GLenum depthFunc = GL_LESS;
   bool depthWrite = true;
+  ColorOps colorOps;
   float pointSize = 1.0f;
   float lineWidth = 1.0f;
   // glPolygonMode per face after st's rule that a culled face takes the other face's mode

@@ -110,6 +110,18 @@ struct Scissor {
   int x = 0, y = 0, width = 0, height = 0;
 };
 
+// Blending, the alpha test and the colour mask (GL 1.5 sections 4.1.3, 4.1.8, 4.2.2).
+struct ColorOps {
+  bool blend = false;
+  GLenum srcRGB = GL_ONE, dstRGB = GL_ZERO, srcAlpha = GL_ONE, dstAlpha = GL_ZERO;
+  GLenum equationRGB = GL_FUNC_ADD, equationAlpha = GL_FUNC_ADD;
+  Vec4 blendColor{0, 0, 0, 0};
+  bool alphaTest = false;
+  GLenum alphaFunc = GL_ALWAYS;
+  float alphaRef = 0;
+  std::array<bool, 4> colorMask{true, true, true, true};
+};
+
 struct MatrixStack {
   std::vector<Matrix> stack;  // stack.back() is the top
   int maxDepth = 0;
