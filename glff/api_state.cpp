@@ -709,7 +709,7 @@ namespace glff {
 namespace {
 
 // Every factor is valid on both sides: Mesa accepts GL_SRC_ALPHA_SATURATE as a destination
-// factor too (blend.c validate_blend_factors, GL 1.4 and later).
+// factor too (blend.c legal_dst_factor: with ARB_blend_func_extended, which llvmpipe exposes).
 bool isBlendFactor(GLenum f) {
   switch (f) {
     case GL_ZERO: case GL_ONE: case GL_SRC_COLOR: case GL_ONE_MINUS_SRC_COLOR: case GL_DST_COLOR:
