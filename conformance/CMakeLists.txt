@@ -18,6 +18,11 @@ add_executable(matrix_osmesa_check matrix_osmesa_check.cpp)
 target_link_libraries(matrix_osmesa_check PRIVATE glff_objects PkgConfig::OSMESA)
 add_test(NAME matrix_vs_osmesa COMMAND matrix_osmesa_check 3000 1)
 
+# Client arrays, glGet* and glReadPixels against Mesa: images, errors, queries, read-backs.
+add_executable(arrays_osmesa_check arrays_osmesa_check.cpp)
+target_link_libraries(arrays_osmesa_check PRIVATE glff PkgConfig::OSMESA glff_options)
+add_test(NAME arrays_vs_osmesa COMMAND arrays_osmesa_check)
+
 # The drop-in's OSMesa semantics against Mesa's, both loaded with dlopen in one process.
 add_executable(osmesa_api_test osmesa_api_test.cpp)
 target_include_directories(osmesa_api_test PRIVATE ${CMAKE_SOURCE_DIR}/include)
@@ -47,3 +52,8 @@ add_test(NAME scene/random-seeds-1-40
 add_executable(stability_test stability_test.cpp)
 target_link_libraries(stability_test PRIVATE glff_conformance)
 add_test(NAME stability_vs_exact COMMAND stability_test)
+
+# Random call sequences, valid and invalid, into both: same glGetError after every call, same image.
+add_executable(differential_test differential_test.cpp)
+target_link_libraries(differential_test PRIVATE glff_conformance)
+add_test(NAME api_differential COMMAND differential_test 300 1)

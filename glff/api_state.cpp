@@ -93,6 +93,8 @@ bool* capability(ContextImpl& c, GLenum cap) {
 
 void setCapability(ContextImpl& c, GLenum cap, bool on) {
   GLFF_OUTSIDE_BEGIN_END(c);
+  // glEnable(GL_VERTEX_ARRAY) and the other client arrays, as Mesa accepts them in a compatibility context.
+  if (cap != GL_PRIMITIVE_RESTART_NV && setClientState(c, cap, on)) return;
   bool* p = capability(c, cap);
   if (!p) {
     c.setError(GL_INVALID_ENUM);
@@ -291,6 +293,8 @@ GLboolean Context::IsEnabled(GLenum cap) {
     c.setError(GL_INVALID_OPERATION);
     return GL_FALSE;
   }
+  if (const ClientArray* a = clientArrayForCap(c, cap)) return a->enabled ? GL_TRUE : GL_FALSE;
+  if (cap == GL_PRIMITIVE_RESTART_NV) return c.arrays.primitiveRestart ? GL_TRUE : GL_FALSE;
   bool* p = capability(c, cap);
   if (!p) {
     c.setError(GL_INVALID_ENUM);

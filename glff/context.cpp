@@ -34,6 +34,9 @@ MatrixStack& ContextImpl::currentStack() {
 }
 
 void ContextImpl::flushVertices() {
+  // Between glBegin and glEnd the open primitive must stay whole: the few calls allowed there
+  // that change state (glMaterial) take effect on the pending batch instead.
+  if (insideBeginEnd) return;
   mergeable = false;
   if (batch.prims.empty()) return;
   drawBatch(*this);

@@ -10,6 +10,7 @@
 
 #include <glff/context.h>
 
+#include "client_arrays.h"
 #include "framebuffer.h"
 #include "state.h"
 
@@ -28,7 +29,9 @@ struct ContextImpl {
   bool dither = true;  // stored for glIsEnabled; neither llvmpipe nor softpipe dithers
   float pointSize = 1.0f;
   float lineWidth = 1.0f;
-  std::map<GLenum, bool> storedCaps;  // valid capabilities glff records but does not act on yet
+  // GL_MULTISAMPLE starts enabled (GL 1.5 table 6.14; glIsEnabled says so in Mesa).
+  std::map<GLenum, bool> storedCaps{{GL_MULTISAMPLE, true}};  // valid capabilities glff records but does not act on yet
+  ClientArrays arrays;  // vertex arrays, pixel store, client attribute stack (client_arrays.h)
 
   GLenum matrixMode = GL_MODELVIEW;
   MatrixStack modelview, projection, texture;

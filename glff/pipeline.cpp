@@ -283,7 +283,11 @@ class Assembler {
     vertex(i1, v[1]);
     if (v[0].mask & v[1].mask) return;
     if (pipeline && (v[0].mask | v[1].mask)) {
+      float provoking[4][4];
+      std::memcpy(provoking, v[1].color, sizeof provoking);
       if (!clipLine(v[0], v[1], v[0].mask | v[1].mask, window_)) return;
+      // Flat lines keep the provoking (second) endpoint's colour even when it was clipped.
+      if (ds_.flat) std::memcpy(v[1].color, provoking, sizeof provoking);
     }
     rasterLine(rs_, v[0], v[1]);
   }

@@ -1,0 +1,215 @@
+// Differential test of the API: random call sequences (fixed seeds, valid and invalid calls mixed)
+// go to glff and to Mesa's OSMesa; after every call both glGetError values must agree, and at the
+// end both images must be identical.
+//   differential_test [SEEDS] [FIRST_SEED] [--verbose]
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <functional>
+#include <random>
+#include <string>
+#include <vector>
+
+#include "backends.h"
+
+using namespace glff::conformance;
+
+namespace {
+
+// A call with its arguments fixed, for either backend.
+struct Call {
+  std::string text;
+  std::function<void(MesaGL&)> mesa;
+  std::function<void(glff::Context&)> glff;
+};
+
+#define CALL(TEXT, ...) \
+  Call { TEXT, [=](MesaGL& gl) { __VA_ARGS__; }, [=](glff::Context& gl) { __VA_ARGS__; } }
+
+class Generator {
+ public:
+  explicit Generator(uint32_t seed) : rng_(seed) {}
+
+  Call next() {
+    switch (pick(24)) {
+      case 0: {
+        const GLenum c = cap();
+        return CALL("Enable " + std::to_string(c), gl.Enable(c));
+      }
+      case 1: {
+        const GLenum c = cap();
+        return CALL("Disable " + std::to_string(c), gl.Disable(c));
+      }
+      case 2: {
+        const GLenum l = light(), p = lightParam();
+        const float v[4] = {val(), val(), val(), val()};
+        return CALL("Lightfv", gl.Lightfv(l, p, v));
+      }
+      case 3: {
+        const GLenum l = light(), p = lightParam();
+        const float v = pick(4) == 0 ? -5.0f : (pick(3) == 0 ? 200.0f : val() * 90.0f);
+        return CALL("Lightf", gl.Lightf(l, p, v));
+      }
+      case 4: {
+        const GLenum f = face(), p = materialParam();
+        const float v[4] = {val(), val(), val(), val()};
+        return CALL("Materialfv", gl.Materialfv(f, p, v));
+      }
+      case 5: {
+        const GLenum f = face();
+        const float s = pick(4) == 0 ? 200.0f : val() * 128.0f;
+        return CALL("Materialf", gl.Materialf(f, GL_SHININESS, s));
+      }
+      case 6: {
+        const GLenum p = pick(5) == 0 ? GL_LIGHT0 : std::array<GLenum, 4>{GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE,
+                                                                       GL_LIGHT_MODEL_COLOR_CONTROL, GL_LIGHT_MODEL_AMBIENT}[pick(4)];
+        const GLint v = pick(3) == 0 ? GL_SEPARATE_SPECULAR_COLOR : (pick(2) ? GL_SINGLE_COLOR : pick(2));
+        return CALL("LightModeli", gl.LightModeli(p, v));
+      }
+      case 7: {
+        const GLenum m = std::array<GLenum, 5>{GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE, GL_COLOR, GL_MODELVIEW}[pick(5)];
+        return CALL("MatrixMode", gl.MatrixMode(m));
+      }
+      case 8: return CALL("PushMatrix", gl.PushMatrix());
+      case 9: return CALL("PopMatrix", gl.PopMatrix());
+      case 10: {
+        const float a = val() * 180, x = val(), y = val(), z = val();
+        return CALL("Rotatef", gl.Rotatef(a, x, y, z));
+      }
+      case 11: {
+        const float x = 0.5f + val(), y = 0.5f + val(), z = pick(6) == 0 ? 0.0f : 0.5f + val();
+        return CALL("Scalef", gl.Scalef(x, y, z));
+      }
+      case 12: return CALL("LoadIdentity", gl.LoadIdentity());
+      case 13: {
+        const double n = pick(5) == 0 ? -1.0 : 1.0, f = pick(6) == 0 ? n : 10.0;
+        return CALL("Frustum", gl.Frustum(-1, 1, -1, 1, n, f));
+      }
+      case 14: {
+        // 0x20 is no primitive at all (0xA..0xE are GL 3.2+ adjacency modes Mesa accepts).
+        const GLenum mode = pick(12) == 0 ? 0x20 : GL_POINTS + pick(10);
+        const int n = static_cast<int>(pick(9));
+        std::vector<float> v;
+        for (int i = 0; i < n * 6; ++i) v.push_back(val());
+        return Call{"Begin/End",
+                    [=](MesaGL& gl) { prim(gl, mode, v); },
+                    [=](glff::Context& gl) { prim(gl, mode, v); }};
+      }
+      case 15: return CALL("Begin (left open)", gl.Begin(GL_TRIANGLES));
+      case 16: return CALL("End", gl.End());
+      case 17: {
+        const GLenum m = std::array<GLenum, 4>{GL_FLAT, GL_SMOOTH, GL_LINE, GL_FLAT}[pick(4)];
+        return CALL("ShadeModel", gl.ShadeModel(m));
+      }
+      case 18: {
+        const GLenum m = face();
+        return CALL("CullFace", gl.CullFace(m));
+      }
+      case 19: {
+        const GLenum f = GL_NEVER + pick(9);
+        return CALL("DepthFunc", gl.DepthFunc(f));
+      }
+      case 20: {
+        const GLsizei w = pick(6) == 0 ? -1 : static_cast<GLsizei>(pick(64)), h = static_cast<GLsizei>(pick(64));
+        return CALL("Viewport", gl.Viewport(0, 0, w, h));
+      }
+      case 21: {
+        const GLenum f = face(), m = std::array<GLenum, 4>{GL_AMBIENT, GL_DIFFUSE, GL_EMISSION, GL_SHININESS}[pick(4)];
+        return CALL("ColorMaterial", gl.ColorMaterial(f, m));
+      }
+      case 22: {
+        const GLbitfield mask = pick(8) == 0 ? 0x10u : (GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+        return CALL("Clear", gl.Clear(mask));
+      }
+      default: {
+        const GLenum p = std::array<GLenum, 4>{GL_FRONT, GL_FRONT_AND_BACK, GL_BACK, GL_LINE}[pick(4)];
+        const GLenum m = std::array<GLenum, 4>{GL_LINE, GL_POINT, GL_FILL, GL_FRONT}[pick(4)];
+        return CALL("PolygonMode", gl.PolygonMode(p, m));
+      }
+    }
+  }
+
+ private:
+  std::mt19937 rng_;
+  uint32_t pick(uint32_t n) { return std::uniform_int_distribution<uint32_t>(0, n - 1)(rng_); }
+  float val() { return std::uniform_real_distribution<float>(-1, 1)(rng_); }
+  GLenum cap() {
+    static const GLenum caps[] = {GL_LIGHTING, GL_LIGHT0, GL_LIGHT1, GL_COLOR_MATERIAL, GL_NORMALIZE,
+                                  GL_RESCALE_NORMAL, GL_CULL_FACE, GL_DEPTH_TEST, 0x1234, GL_LIGHT0 + 8};
+    return caps[pick(sizeof caps / sizeof caps[0])];
+  }
+  GLenum light() { return pick(10) == 0 ? GL_LIGHT0 + 8 : GL_LIGHT0 + pick(8); }
+  GLenum face() { return std::array<GLenum, 4>{GL_FRONT, GL_BACK, GL_FRONT_AND_BACK, GL_LEFT}[pick(4)]; }
+  GLenum lightParam() {
+    static const GLenum p[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION, GL_SPOT_EXPONENT,
+                               GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION,
+                               GL_QUADRATIC_ATTENUATION, GL_SHININESS};
+    return p[pick(sizeof p / sizeof p[0])];
+  }
+  GLenum materialParam() {
+    static const GLenum p[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_AMBIENT_AND_DIFFUSE, GL_POSITION};
+    return p[pick(sizeof p / sizeof p[0])];
+  }
+  template <class GL>
+  static void prim(GL& gl, GLenum mode, const std::vector<float>& v) {
+    gl.Begin(mode);
+    for (size_t i = 0; i + 5 < v.size(); i += 6) {
+      gl.Normal3f(v[i + 3], v[i + 4], v[i + 5]);
+      gl.Color3f(0.5f + 0.5f * v[i + 3], 0.5f + 0.5f * v[i + 4], 0.5f);
+      gl.Vertex3f(v[i], v[i + 1], v[i + 2]);
+    }
+    gl.End();
+  }
+};
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int seeds = argc > 1 ? std::atoi(argv[1]) : 200;
+  const int first = argc > 2 ? std::atoi(argv[2]) : 1;
+  const bool verbose = argc > 3 && std::string(argv[3]) == "--verbose";
+  int errorMismatches = 0, imageMismatches = 0, calls = 0;
+  for (int seed = first; seed < first + seeds; ++seed) {
+    Generator g(static_cast<uint32_t>(seed));
+    std::vector<Call> seq;
+    for (int i = 0; i < 60; ++i) seq.push_back(g.next());
+    std::vector<GLenum> mesaErrs, glffErrs;
+    RenderSettings rs;
+    rs.width = rs.height = 32;
+    const Image m = renderMesa(rs, [&](MesaGL& gl) {
+      for (const Call& c : seq) {
+        c.mesa(gl);
+        mesaErrs.push_back(gl.GetError());
+      }
+      gl.End();  // close a primitive the sequence left open
+    });
+    const Image o = renderGlff(rs, [&](glff::Context& gl) {
+      for (const Call& c : seq) {
+        c.glff(gl);
+        glffErrs.push_back(gl.GetError());
+      }
+      gl.End();
+    });
+    calls += static_cast<int>(seq.size());
+    for (size_t i = 0; i < seq.size(); ++i)
+      if (mesaErrs[i] != glffErrs[i]) {
+        ++errorMismatches;
+        if (verbose) std::printf("seed %d call %zu %s: Mesa 0x%x glff 0x%x\n", seed, i, seq[i].text.c_str(), mesaErrs[i], glffErrs[i]);
+      }
+    if (m.rgba8 != o.rgba8) {
+      ++imageMismatches;
+      if (verbose) {
+        int px = 0;
+        for (size_t i = 0; i < m.rgba8.size(); i += 4) px += std::memcmp(&m.rgba8[i], &o.rgba8[i], 4) != 0;
+        std::printf("seed %d: images differ in %d pixels; calls:", seed, px);
+        for (const Call& c : seq) std::printf(" %s;", c.text.c_str());
+        std::printf("\n");
+      }
+    }
+  }
+  std::printf("%d sequences, %d calls: %d glGetError mismatches, %d image mismatches\n", seeds, calls, errorMismatches,
+              imageMismatches);
+  const int failed = (errorMismatches ? 1 : 0) + (imageMismatches ? 1 : 0);
+  std::printf("%d passed, %d failed\n", 2 - failed, failed);
+  return failed ? 1 : 0;
+}

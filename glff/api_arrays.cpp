@@ -1,0 +1,747 @@
+// Client vertex arrays (GL 1.5 section 2.8): the *Pointer calls, glEnableClientState,
+// glArrayElement, glDrawArrays, glDrawElements, glDrawRangeElements, glInterleavedArrays,
+// glGetPointerv, glPushClientAttrib/glPopClientAttrib and glPixelStore. Errors follow Mesa 22.3
+// (main/varray.c, main/draw.c, main/enable.c, main/attrib.c, main/pixelstore.c).
+//
+// Two conversions of array data exist in Mesa and both are reproduced here:
+//  * glArrayElement issues the glColor/glNormal/glVertex calls (main/api_arrayelt.c), so its
+//    integers convert as those calls convert them (GL 1.5 table 2.9, (2c + 1) / (2^b - 1)) and it
+//    changes the current values like those calls do;
+//  * glDrawArrays/glDrawElements hand the arrays to llvmpipe's vertex fetch (draw_llvm.c,
+//    lp_bld_format_soa.c): UNORM is c * (1 / (2^b - 1)) in float, SNORM max(c * (1 / (2^(b-1) - 1)), -1),
+//    32-bit UNORM goes through the 23-bit mantissa trick of lp_build_unsigned_norm_to_float. These
+//    draws do not change the current colour, normal or material (checked against OSMesa).
+#include <cmath>
+#include <cstring>
+
+#include "client_arrays.h"
+#include "context_impl.h"
+
+namespace glff {
+
+#define GLFF_OUTSIDE_BEGIN_END(c)          \
+  do {                                     \
+    if ((c).insideBeginEnd) {              \
+      (c).setError(GL_INVALID_OPERATION);  \
+      return;                              \
+    }                                      \
+  } while (0)
+
+namespace {
+
+// The largest draw glff accepts: beyond it a draw is skipped with a warning (the vertex batch would
+// need gigabytes). Mesa's own GL_MAX_ELEMENTS_VERTICES is 3000; this is far above any real program.
+constexpr int64_t kMaxDrawVertices = int64_t(1) << 24;
+
+// Mesa's MaxVertexAttribStride (GL_MAX_VERTEX_ATTRIB_STRIDE, a 4.4 rule it applies to GL 1.x calls).
+constexpr GLsizei kMaxVertexAttribStride = 2048;
+
+// --- glColor-style conversions (main/macros.h), used by glArrayElement ---
+inline float byteToFloat(GLbyte b) { return (2.0f * b + 1.0f) * (1.0f / 255.0f); }
+inline float ubyteToFloat(GLubyte u) { return static_cast<float>(u) / 255.0f; }
+inline float shortToFloat(GLshort s) { return (2.0f * s + 1.0f) * (1.0f / 65535.0f); }
+inline float ushortToFloat(GLushort s) { return static_cast<float>(s) * (1.0f / 65535.0f); }
+inline float intToFloat(GLint i) { return static_cast<float>((2.0f * i + 1.0f) * (1.0f / 4294967294.0)); }
+inline float uintToFloat(GLuint u) { return static_cast<float>(u * (1.0f / 4294967295.0)); }
+
+// --- llvmpipe vertex fetch conversions, used by the draw calls ---
+inline float unormFetch(uint32_t v, int bits) {
+  return static_cast<float>(v) * static_cast<float>(1.0 / static_cast<double>((1ull << bits) - 1));
+}
+inline float snormFetch(int32_t v, int bits) {
+  const float f = static_cast<float>(v) * static_cast<float>(1.0 / static_cast<double>((1ll << (bits - 1)) - 1));
+  return f > -1.0f ? f : -1.0f;  // lp_build_max(x, -1): NaN cannot occur
+}
+inline float unorm32Fetch(uint32_t v) {
+  // lp_build_unsigned_norm_to_float for widths above the mantissa: the top 23 bits become the
+  // mantissa of a float in [1, 2), minus 1, times 2^23 / (2^23 - 1).
+  const uint32_t bits = 0x3f800000u | (v >> 9);
+  float f;
+  std::memcpy(&f, &bits, 4);
+  return (f - 1.0f) * static_cast<float>(8388608.0 / 8388607.0);
+}
+
+float halfToFloat(uint16_t h) {
+  const uint32_t sign = static_cast<uint32_t>(h & 0x8000u) << 16;
+  const uint32_t exp = (h >> 10) & 0x1f;
+  uint32_t mant = h & 0x3ffu;
+  uint32_t bits;
+  if (exp == 0x1f) {
+    bits = sign | 0x7f800000u | (mant << 13);
+  } else if (exp != 0) {
+    bits = sign | ((exp + 112) << 23) | (mant << 13);
+  } else if (mant == 0) {
+    bits = sign;
+  } else {  // subnormal half: normalise
+    int e = -1;
+    do {
+      ++e;
+      mant <<= 1;
+    } while ((mant & 0x400u) == 0);
+    bits = sign | static_cast<uint32_t>(112 - e) << 23 | ((mant & 0x3ffu) << 13);
+  }
+  float f;
+  std::memcpy(&f, &bits, 4);
+  return f;
+}
+
+template <class T>
+T load(const uint8_t* p) {
+  T v;
+  std::memcpy(&v, p, sizeof v);
+  return v;
+}
+
+int typeBytes(GLenum type) {
+  switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: case GL_HALF_FLOAT: return 2;
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: return 4;
+    case GL_DOUBLE: return 8;
+    default: return 0;
+  }
+}
+
+bool packedType(GLenum type) { return type == GL_INT_2_10_10_10_REV || type == GL_UNSIGNED_INT_2_10_10_10_REV; }
+
+// One element as llvmpipe's vertex fetch reads it: `n` components into out[0..n), in memory order.
+void fetchComponents(const ClientArray& a, const uint8_t* p, bool normalized, float out[4]) {
+  const int n = a.size;
+  if (packedType(a.type)) {
+    const uint32_t w = load<uint32_t>(p);
+    const uint32_t f[4] = {w & 0x3ffu, (w >> 10) & 0x3ffu, (w >> 20) & 0x3ffu, w >> 30};
+    for (int i = 0; i < 4; ++i) {
+      const int bits = i == 3 ? 2 : 10;
+      if (a.type == GL_UNSIGNED_INT_2_10_10_10_REV) {
+        out[i] = normalized ? unormFetch(f[i], bits) : static_cast<float>(f[i]);
+      } else {
+        const int32_t s = static_cast<int32_t>(f[i] << (32 - bits)) >> (32 - bits);
+        out[i] = normalized ? snormFetch(s, bits) : static_cast<float>(s);
+      }
+    }
+    return;
+  }
+  const int sz = typeBytes(a.type);
+  for (int i = 0; i < n; ++i, p += sz) {
+    switch (a.type) {
+      case GL_BYTE: out[i] = normalized ? snormFetch(static_cast<int8_t>(*p), 8) : static_cast<float>(static_cast<int8_t>(*p)); break;
+      case GL_UNSIGNED_BYTE: out[i] = normalized ? unormFetch(*p, 8) : static_cast<float>(*p); break;
+      case GL_SHORT: {
+        const int16_t v = load<int16_t>(p);
+        out[i] = normalized ? snormFetch(v, 16) : static_cast<float>(v);
+        break;
+      }
+      case GL_UNSIGNED_SHORT: {
+        const uint16_t v = load<uint16_t>(p);
+        out[i] = normalized ? unormFetch(v, 16) : static_cast<float>(v);
+        break;
+      }
+      case GL_INT: {
+        const int32_t v = load<int32_t>(p);
+        out[i] = normalized ? snormFetch(v, 32) : static_cast<float>(v);
+        break;
+      }
+      case GL_UNSIGNED_INT: {
+        const uint32_t v = load<uint32_t>(p);
+        out[i] = normalized ? unorm32Fetch(v) : static_cast<float>(v);
+        break;
+      }
+      case GL_FLOAT: out[i] = load<float>(p); break;
+      case GL_DOUBLE: out[i] = static_cast<float>(load<double>(p)); break;
+      case GL_HALF_FLOAT: out[i] = halfToFloat(load<uint16_t>(p)); break;
+      default: out[i] = 0.0f;
+    }
+  }
+}
+
+// The element as the draw path sees it, with the GL defaults (0, 0, 0, 1) for missing components
+// and GL_BGRA swizzled.
+void fetchDraw(const ClientArray& a, int64_t i, bool normalized, float out[4]) {
+  const uint8_t* p = static_cast<const uint8_t*>(a.pointer) + i * a.effectiveStride();
+  float v[4] = {0, 0, 0, 1};
+  fetchComponents(a, p, normalized, v);
+  if (a.bgra) std::swap(v[0], v[2]);
+  std::copy(v, v + 4, out);
+}
+
+// The element as glArrayElement converts it (api_arrayelt.c: the VertexAttrib*NV functions indexed
+// by TYPE_IDX, so GL_HALF_FLOAT reads as GL_UNSIGNED_SHORT, and GL_BGRA is not swizzled). Returns
+// false for the packed types, which Mesa would read as doubles.
+bool fetchElement(const ClientArray& a, int64_t i, bool normalized, float out[4]) {
+  if (packedType(a.type)) return false;
+  const uint8_t* p = static_cast<const uint8_t*>(a.pointer) + i * a.effectiveStride();
+  const int sz = a.type == GL_HALF_FLOAT ? 2 : typeBytes(a.type);
+  for (int k = 0; k < a.size; ++k, p += sz) {
+    switch (a.type) {
+      case GL_BYTE: out[k] = normalized ? byteToFloat(static_cast<int8_t>(*p)) : static_cast<float>(static_cast<int8_t>(*p)); break;
+      case GL_UNSIGNED_BYTE: out[k] = normalized ? ubyteToFloat(*p) : static_cast<float>(*p); break;
+      case GL_SHORT: out[k] = normalized ? shortToFloat(load<int16_t>(p)) : static_cast<float>(load<int16_t>(p)); break;
+      case GL_UNSIGNED_SHORT:
+      case GL_HALF_FLOAT: out[k] = normalized ? ushortToFloat(load<uint16_t>(p)) : static_cast<float>(load<uint16_t>(p)); break;
+      case GL_INT: out[k] = normalized ? intToFloat(load<int32_t>(p)) : static_cast<float>(load<int32_t>(p)); break;
+      case GL_UNSIGNED_INT: out[k] = normalized ? uintToFloat(load<uint32_t>(p)) : static_cast<float>(load<uint32_t>(p)); break;
+      case GL_FLOAT: out[k] = load<float>(p); break;
+      case GL_DOUBLE: out[k] = static_cast<float>(load<double>(p)); break;
+      default: return false;
+    }
+  }
+  return true;
+}
+
+bool readable(const ClientArray& a) { return a.pointer != nullptr && a.stride >= 0; }
+
+// What a draw reads, decided once per draw call.
+struct DrawSource {
+  const ClientArray* vertex = nullptr;
+  const ClientArray* normal = nullptr;
+  const ClientArray* color = nullptr;
+  const ClientArray* secondary = nullptr;
+  const ClientArray* edge = nullptr;
+};
+
+// False when the draw must not read anything: an enabled array glff cannot read safely (null
+// pointer, negative stride), which warns. Without GL_VERTEX_ARRAY, Mesa 22.3 still draws: every
+// vertex takes the current position attribute, (0, 0, 0, 1) (checked against OSMesa).
+bool drawSource(ContextImpl& c, DrawSource& s) {
+  auto& A = c.arrays.a;
+  if (A[kVertexArray].enabled) s.vertex = &A[kVertexArray];
+  if (A[kNormalArray].enabled) s.normal = &A[kNormalArray];
+  if (A[kColorArray].enabled) s.color = &A[kColorArray];
+  if (A[kSecondaryColorArray].enabled) s.secondary = &A[kSecondaryColorArray];
+  if (A[kEdgeFlagArray].enabled) s.edge = &A[kEdgeFlagArray];
+  for (const ClientArray* a : {s.vertex, s.normal, s.color, s.secondary, s.edge}) {
+    if (a && !readable(*a)) {
+      warnUnimplemented(a->pointer ? "array draws with a negative stride (drawn as nothing)"
+                                   : "array draws from a null client pointer (drawn as nothing)");
+      return false;
+    }
+  }
+  return true;
+}
+
+// `outside`: llvmpipe's vertex fetch returns zeros out of bounds (draw_llvm.c fetch_vector), which is
+// what the vertices before element 0 of a glDrawArrays with a negative first vertex get.
+void emitVertex(ContextImpl& c, const DrawSource& s, int64_t i, bool outside = false) {
+  float pos[4] = {0, 0, 0, 1}, nrm[4] = {}, col[4] = {}, sec[4] = {};
+  if (outside) {
+    if (s.vertex) pos[3] = 0.0f;
+  } else {
+    if (s.vertex) fetchDraw(*s.vertex, i, false, pos);
+    if (s.normal) fetchDraw(*s.normal, i, true, nrm);
+    if (s.color) fetchDraw(*s.color, i, true, col);
+    if (s.secondary) fetchDraw(*s.secondary, i, true, sec);
+  }
+  bool edge = c.current.edgeFlag;
+  if (s.edge) edge = !outside && *(static_cast<const uint8_t*>(s.edge->pointer) + i * s.edge->effectiveStride()) != 0;
+  appendVertex(c, pos, s.normal ? nrm : c.current.normal.data(), s.color ? col : c.current.color.data(),
+               s.secondary ? sec : c.current.secondaryColor.data(), edge);
+}
+
+// Mesa's valid_prim_mode for a compatibility context without geometry or tessellation shaders:
+// GL_POINTS..GL_POLYGON draw; the adjacency modes are accepted (glff does not draw them: they warn);
+// GL_PATCHES is GL_INVALID_OPERATION; anything else GL_INVALID_ENUM. Returns the error, or 0.
+GLenum drawModeError(GLenum mode, bool& drawable) {
+  drawable = mode <= GL_POLYGON;
+  if (mode <= GL_POLYGON) return GL_NO_ERROR;
+  if (mode >= GL_LINES_ADJACENCY && mode <= GL_TRIANGLE_STRIP_ADJACENCY) {
+    warnUnimplemented("drawing adjacency primitives (GL_LINES_ADJACENCY ... GL_TRIANGLE_STRIP_ADJACENCY)");
+    return GL_NO_ERROR;
+  }
+  if (mode == GL_PATCHES) return GL_INVALID_OPERATION;
+  return GL_INVALID_ENUM;
+}
+
+bool tooMany(int64_t n) {
+  if (n <= kMaxDrawVertices) return false;
+  warnUnimplemented("array draws of more than 16777216 vertices (skipped)");
+  return true;
+}
+
+void warnPrimitiveRestart(ContextImpl& c) {
+  if (c.arrays.primitiveRestart) warnUnimplemented("GL_PRIMITIVE_RESTART_NV (ignored)");
+}
+
+// glDrawElements and glDrawRangeElements after validation.
+void drawIndexed(ContextImpl& c, GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
+  if (count == 0) return;
+  DrawSource s;
+  if (!drawSource(c, s)) return;
+  if (!indices) {
+    warnUnimplemented("glDrawElements with null indices and no element buffer (drawn as nothing)");
+    return;
+  }
+  if (tooMany(count)) return;
+  warnPrimitiveRestart(c);
+  beginDraw(c, mode, true);
+  const uint8_t* ip = static_cast<const uint8_t*>(indices);
+  for (GLsizei k = 0; k < count; ++k) {
+    int64_t i;
+    switch (type) {
+      case GL_UNSIGNED_BYTE: i = ip[k]; break;
+      case GL_UNSIGNED_SHORT: i = load<uint16_t>(ip + 2 * static_cast<size_t>(k)); break;
+      default: i = load<uint32_t>(ip + 4 * static_cast<size_t>(k)); break;
+    }
+    emitVertex(c, s, i);
+  }
+  endDraw(c);
+}
+
+GLenum indexTypeError(GLenum type) {
+  return type == GL_UNSIGNED_BYTE || type == GL_UNSIGNED_SHORT || type == GL_UNSIGNED_INT ? GL_NO_ERROR
+                                                                                           : GL_INVALID_ENUM;
+}
+
+// validate_array_and_format (varray.c): the stride checks record GL_INVALID_VALUE but do not stop
+// the call; a bad type is GL_INVALID_ENUM, a bad size GL_INVALID_VALUE, and both do.
+enum TypeBits : unsigned {
+  kB = 1, kUB = 2, kS = 4, kUS = 8, kI = 16, kUI = 32, kF = 64, kD = 128, kH = 256, kPacked = 512,
+};
+unsigned typeBit(GLenum t) {
+  switch (t) {
+    case GL_BYTE: return kB;
+    case GL_UNSIGNED_BYTE: return kUB;
+    case GL_SHORT: return kS;
+    case GL_UNSIGNED_SHORT: return kUS;
+    case GL_INT: return kI;
+    case GL_UNSIGNED_INT: return kUI;
+    case GL_FLOAT: return kF;
+    case GL_DOUBLE: return kD;
+    case GL_HALF_FLOAT: return kH;
+    case GL_INT_2_10_10_10_REV:
+    case GL_UNSIGNED_INT_2_10_10_10_REV: return kPacked;
+    default: return 0;
+  }
+}
+
+void setPointer(ContextImpl& c, ArrayIndex which, unsigned legal, GLint sizeMin, GLint sizeMax,
+                bool bgraAllowed, GLint size, GLenum type, GLsizei stride, const void* ptr) {
+  if (stride < 0 || stride > kMaxVertexAttribStride) c.setError(GL_INVALID_VALUE);
+  bool bgra = false;
+  if (bgraAllowed && size == GL_BGRA) {
+    bgra = true;
+    size = 4;
+  }
+  const unsigned bit = typeBit(type);
+  if (!(bit & legal)) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  if (bgra) {
+    if (type != GL_UNSIGNED_BYTE && !packedType(type)) {
+      c.setError(GL_INVALID_OPERATION);
+      return;
+    }
+  } else if (size < sizeMin || size > sizeMax) {
+    c.setError(GL_INVALID_VALUE);
+    return;
+  }
+  if (packedType(type) && size != 4) {
+    c.setError(GL_INVALID_OPERATION);
+    return;
+  }
+  ClientArray& a = c.arrays.a[which];
+  a.size = size;
+  a.type = type;
+  a.stride = stride;
+  a.pointer = ptr;
+  a.bgra = bgra;
+}
+
+const char* capName(GLenum cap) {
+  switch (cap) {
+    case GL_TEXTURE_COORD_ARRAY: return "GL_TEXTURE_COORD_ARRAY (texturing)";
+    case GL_INDEX_ARRAY: return "GL_INDEX_ARRAY (colour-index mode)";
+    case GL_FOG_COORD_ARRAY: return "GL_FOG_COORD_ARRAY (fog)";
+    default: return nullptr;
+  }
+}
+
+}  // namespace
+
+int ClientArray::elementBytes() const {
+  if (packedType(type)) return 4;
+  return size * typeBytes(type);
+}
+
+ClientArray* clientArrayForCap(ContextImpl& c, GLenum cap) {
+  auto& A = c.arrays.a;
+  switch (cap) {
+    case GL_VERTEX_ARRAY: return &A[kVertexArray];
+    case GL_NORMAL_ARRAY: return &A[kNormalArray];
+    case GL_COLOR_ARRAY: return &A[kColorArray];
+    case GL_SECONDARY_COLOR_ARRAY: return &A[kSecondaryColorArray];
+    case GL_EDGE_FLAG_ARRAY: return &A[kEdgeFlagArray];
+    case GL_TEXTURE_COORD_ARRAY: return &A[kTexCoordArray];
+    case GL_INDEX_ARRAY: return &A[kIndexArray];
+    case GL_FOG_COORD_ARRAY: return &A[kFogCoordArray];
+    default: return nullptr;
+  }
+}
+
+bool setClientState(ContextImpl& c, GLenum cap, bool on) {
+  if (cap == GL_PRIMITIVE_RESTART_NV) {  // NV_primitive_restart, which llvmpipe exposes
+    c.arrays.primitiveRestart = on;
+    return true;
+  }
+  ClientArray* a = clientArrayForCap(c, cap);
+  if (!a) return false;
+  a->enabled = on;
+  if (on) {
+    if (const char* name = capName(cap)) {
+      std::string what = std::string("glEnableClientState(") + name + ")";
+      warnUnimplemented(what.c_str());
+    }
+  }
+  return true;
+}
+
+// --- Enables ---
+
+void Context::EnableClientState(GLenum cap) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (!setClientState(c, cap, true)) c.setError(GL_INVALID_ENUM);
+}
+
+void Context::DisableClientState(GLenum cap) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (!setClientState(c, cap, false)) c.setError(GL_INVALID_ENUM);
+}
+
+// --- Pointers (legal types: _mesa_VertexPointer etc. for a desktop compatibility context) ---
+
+void Context::VertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  setPointer(c, kVertexArray, kS | kI | kF | kD | kH | kPacked, 2, 4, false, size, type, stride, ptr);
+}
+
+void Context::NormalPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  // Packed types need size 4 and the normal's size is 3: Mesa says GL_INVALID_OPERATION.
+  setPointer(c, kNormalArray, kB | kS | kI | kF | kD | kH | kPacked, 3, 3, false, 3, type, stride, ptr);
+}
+
+void Context::ColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  setPointer(c, kColorArray, kB | kUB | kS | kUS | kI | kUI | kF | kD | kH | kPacked, 3, 4, true,
+             size, type, stride, ptr);
+}
+
+void Context::SecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const void* ptr) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  setPointer(c, kSecondaryColorArray,
+             kB | kUB | kS | kUS | kI | kUI | kF | kD | kH | kPacked, 3, 4, true, size, type, stride, ptr);
+}
+
+void Context::EdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  setPointer(c, kEdgeFlagArray, kUB, 1, 1, false, 1, GL_UNSIGNED_BYTE, stride, ptr);
+}
+
+void Context::TexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  setPointer(c, kTexCoordArray, kS | kI | kF | kD | kH | kPacked, 1, 4, false, size, type,
+             stride, ptr);
+}
+
+void Context::IndexPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  setPointer(c, kIndexArray, kUB | kS | kI | kF | kD, 1, 1, false, 1, type, stride, ptr);
+}
+
+void Context::FogCoordPointer(GLenum type, GLsizei stride, const void* ptr) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  setPointer(c, kFogCoordArray, kF | kD | kH, 1, 1, false, 1, type, stride, ptr);
+}
+
+void Context::GetPointerv(GLenum pname, GLvoid** params) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  const void* p = nullptr;
+  auto& A = c.arrays.a;
+  switch (pname) {
+    case GL_VERTEX_ARRAY_POINTER: p = A[kVertexArray].pointer; break;
+    case GL_NORMAL_ARRAY_POINTER: p = A[kNormalArray].pointer; break;
+    case GL_COLOR_ARRAY_POINTER: p = A[kColorArray].pointer; break;
+    case GL_SECONDARY_COLOR_ARRAY_POINTER: p = A[kSecondaryColorArray].pointer; break;
+    case GL_EDGE_FLAG_ARRAY_POINTER: p = A[kEdgeFlagArray].pointer; break;
+    case GL_TEXTURE_COORD_ARRAY_POINTER: p = A[kTexCoordArray].pointer; break;
+    case GL_INDEX_ARRAY_POINTER: p = A[kIndexArray].pointer; break;
+    case GL_FOG_COORD_ARRAY_POINTER: p = A[kFogCoordArray].pointer; break;
+    case GL_FEEDBACK_BUFFER_POINTER:
+    case GL_SELECTION_BUFFER_POINTER: p = nullptr; break;  // feedback and selection are not implemented
+    default:
+      c.setError(GL_INVALID_ENUM);
+      return;
+  }
+  if (params) *params = const_cast<void*>(p);
+}
+
+// --- glInterleavedArrays (GL 1.5 table 2.5; _mesa_get_interleaved_layout) ---
+
+void Context::InterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  struct Layout {
+    bool t, col, n;
+    int tc, cc, vc;
+    GLenum ctype;
+    int toff, coff, noff, voff, defstride;
+  };
+  const int f = 4, cub = 4;
+  Layout L{};
+  switch (format) {
+    case GL_V2F: L = {false, false, false, 0, 0, 2, 0, 0, 0, 0, 0, 2 * f}; break;
+    case GL_V3F: L = {false, false, false, 0, 0, 3, 0, 0, 0, 0, 0, 3 * f}; break;
+    case GL_C4UB_V2F: L = {false, true, false, 0, 4, 2, GL_UNSIGNED_BYTE, 0, 0, 0, cub, cub + 2 * f}; break;
+    case GL_C4UB_V3F: L = {false, true, false, 0, 4, 3, GL_UNSIGNED_BYTE, 0, 0, 0, cub, cub + 3 * f}; break;
+    case GL_C3F_V3F: L = {false, true, false, 0, 3, 3, GL_FLOAT, 0, 0, 0, 3 * f, 6 * f}; break;
+    case GL_N3F_V3F: L = {false, false, true, 0, 0, 3, 0, 0, 0, 0, 3 * f, 6 * f}; break;
+    case GL_C4F_N3F_V3F: L = {false, true, true, 0, 4, 3, GL_FLOAT, 0, 0, 4 * f, 7 * f, 10 * f}; break;
+    case GL_T2F_V3F: L = {true, false, false, 2, 0, 3, 0, 0, 0, 0, 2 * f, 5 * f}; break;
+    case GL_T4F_V4F: L = {true, false, false, 4, 0, 4, 0, 0, 0, 0, 4 * f, 8 * f}; break;
+    case GL_T2F_C4UB_V3F: L = {true, true, false, 2, 4, 3, GL_UNSIGNED_BYTE, 0, 2 * f, 0, cub + 2 * f, cub + 5 * f}; break;
+    case GL_T2F_C3F_V3F: L = {true, true, false, 2, 3, 3, GL_FLOAT, 0, 2 * f, 0, 5 * f, 8 * f}; break;
+    case GL_T2F_N3F_V3F: L = {true, false, true, 2, 0, 3, 0, 0, 0, 2 * f, 5 * f, 8 * f}; break;
+    case GL_T2F_C4F_N3F_V3F: L = {true, true, true, 2, 4, 3, GL_FLOAT, 0, 2 * f, 6 * f, 9 * f, 12 * f}; break;
+    case GL_T4F_C4F_N3F_V4F: L = {true, true, true, 4, 4, 4, GL_FLOAT, 0, 4 * f, 8 * f, 11 * f, 15 * f}; break;
+    default:
+      if (stride < 0) c.setError(GL_INVALID_VALUE);
+      else c.setError(GL_INVALID_ENUM);
+      return;
+  }
+  if (stride < 0) {
+    c.setError(GL_INVALID_VALUE);
+    return;
+  }
+  if (stride == 0) stride = L.defstride;
+  const uint8_t* base = static_cast<const uint8_t*>(pointer);
+  // Pointer arithmetic on a null base is what the GL does with an offset; keep it defined here.
+  auto at = [&](int off) { return reinterpret_cast<const void*>(reinterpret_cast<uintptr_t>(base) + off); };
+  DisableClientState(GL_EDGE_FLAG_ARRAY);
+  DisableClientState(GL_INDEX_ARRAY);
+  if (L.t) {
+    EnableClientState(GL_TEXTURE_COORD_ARRAY);
+    TexCoordPointer(L.tc, GL_FLOAT, stride, at(L.toff));
+  } else {
+    DisableClientState(GL_TEXTURE_COORD_ARRAY);
+  }
+  if (L.col) {
+    EnableClientState(GL_COLOR_ARRAY);
+    ColorPointer(L.cc, L.ctype, stride, at(L.coff));
+  } else {
+    DisableClientState(GL_COLOR_ARRAY);
+  }
+  if (L.n) {
+    EnableClientState(GL_NORMAL_ARRAY);
+    NormalPointer(GL_FLOAT, stride, at(L.noff));
+  } else {
+    DisableClientState(GL_NORMAL_ARRAY);
+  }
+  EnableClientState(GL_VERTEX_ARRAY);
+  VertexPointer(L.vc, GL_FLOAT, stride, at(L.voff));
+}
+
+// --- glArrayElement: the immediate-mode calls for element i (_mesa_array_element) ---
+
+void Context::ArrayElement(GLint i) {
+  ContextImpl& c = *impl_;
+  auto& A = c.arrays.a;
+  if (i < 0) return;  // Mesa would read before the arrays
+  for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kEdgeFlagArray, kVertexArray}) {
+    if (A[k].enabled && !readable(A[k])) {
+      warnUnimplemented(A[k].pointer ? "glArrayElement with a negative stride (ignored)"
+                                     : "glArrayElement from a null client pointer (ignored)");
+      return;
+    }
+  }
+  float v[4];
+  if (A[kNormalArray].enabled && fetchElement(A[kNormalArray], i, true, v)) Normal3f(v[0], v[1], v[2]);
+  if (A[kColorArray].enabled && fetchElement(A[kColorArray], i, true, v))
+    Color4f(v[0], v[1], v[2], A[kColorArray].size == 3 ? 1.0f : v[3]);
+  if (A[kSecondaryColorArray].enabled && fetchElement(A[kSecondaryColorArray], i, true, v))
+    SecondaryColor3f(v[0], v[1], v[2]);
+  if (A[kEdgeFlagArray].enabled) {
+    const uint8_t* p = static_cast<const uint8_t*>(A[kEdgeFlagArray].pointer) + i * A[kEdgeFlagArray].effectiveStride();
+    EdgeFlag(*p ? GL_TRUE : GL_FALSE);
+  }
+  for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kVertexArray})
+    if (A[k].enabled && packedType(A[k].type)) warnUnimplemented("glArrayElement with packed 2_10_10_10 arrays (skipped)");
+  if (A[kVertexArray].enabled && fetchElement(A[kVertexArray], i, false, v)) {
+    const int n = A[kVertexArray].size;
+    Vertex4f(v[0], v[1], n >= 3 ? v[2] : 0.0f, n >= 4 ? v[3] : 1.0f);
+  }
+}
+
+// --- Draws ---
+
+void Context::DrawArrays(GLenum mode, GLint first, GLsizei count) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.flushVertices();  // FLUSH_FOR_DRAW comes before validation
+  if (count < 0) {
+    c.setError(GL_INVALID_VALUE);
+    return;
+  }
+  bool drawable;
+  if (GLenum e = drawModeError(mode, drawable)) {
+    c.setError(e);
+    return;
+  }
+  if (!drawable || count == 0) return;
+  DrawSource s;
+  if (!drawSource(c, s) || tooMany(count)) return;
+  // A negative first vertex: the vertices before element 0 read 0 from every enabled array
+  // (out-of-bounds fetches), the others read normally (checked against OSMesa).
+  warnPrimitiveRestart(c);
+  beginDraw(c, mode, false);
+  for (int64_t i = first; i < int64_t(first) + count; ++i) emitVertex(c, s, i, i < 0);
+  endDraw(c);
+}
+
+void Context::DrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.flushVertices();
+  if (count < 0) {
+    c.setError(GL_INVALID_VALUE);
+    return;
+  }
+  bool drawable;
+  GLenum e = drawModeError(mode, drawable);
+  if (!e) e = indexTypeError(type);
+  if (e) {
+    c.setError(e);
+    return;
+  }
+  if (drawable) drawIndexed(c, mode, count, type, indices);
+}
+
+void Context::DrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+                                const GLvoid* indices) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.flushVertices();
+  if (end < start || count < 0) {
+    c.setError(GL_INVALID_VALUE);
+    return;
+  }
+  bool drawable;
+  GLenum e = drawModeError(mode, drawable);
+  if (!e) e = indexTypeError(type);
+  if (e) {
+    c.setError(e);
+    return;
+  }
+  // llvmpipe reads user arrays without bounds, so indices outside [start, end] draw as they
+  // would with glDrawElements (undefined in GL; this is what Mesa does).
+  if (drawable) drawIndexed(c, mode, count, type, indices);
+}
+
+// --- Client attribute stack (main/attrib.c) ---
+
+void Context::PushClientAttrib(GLbitfield mask) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  ClientArrays& s = c.arrays;
+  if (static_cast<int>(s.stack.size()) >= kClientAttribStackDepth) {
+    c.setError(GL_STACK_OVERFLOW);
+    return;
+  }
+  s.stack.push_back(ClientArrays::Saved{mask, s.a, s.primitiveRestart, s.pack, s.unpack});
+}
+
+void Context::PopClientAttrib() {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  ClientArrays& s = c.arrays;
+  if (s.stack.empty()) {
+    c.setError(GL_STACK_UNDERFLOW);
+    return;
+  }
+  const ClientArrays::Saved& top = s.stack.back();
+  if (top.mask & GL_CLIENT_PIXEL_STORE_BIT) {
+    s.pack = top.pack;
+    s.unpack = top.unpack;
+  }
+  if (top.mask & GL_CLIENT_VERTEX_ARRAY_BIT) {
+    s.a = top.a;
+    s.primitiveRestart = top.primitiveRestart;
+  }
+  s.stack.pop_back();
+}
+
+// --- glPixelStore (main/pixelstore.c, desktop GL) ---
+
+namespace {
+
+void pixelStore(ContextImpl& c, GLenum pname, GLint param) {
+  PixelStore* ps = nullptr;
+  GLenum base = pname;
+  switch (pname) {
+    case GL_PACK_SWAP_BYTES: case GL_PACK_LSB_FIRST: case GL_PACK_ROW_LENGTH: case GL_PACK_SKIP_ROWS:
+    case GL_PACK_SKIP_PIXELS: case GL_PACK_ALIGNMENT: case GL_PACK_SKIP_IMAGES: case GL_PACK_IMAGE_HEIGHT:
+      ps = &c.arrays.pack;
+      break;
+    case GL_UNPACK_SWAP_BYTES: base = GL_PACK_SWAP_BYTES; ps = &c.arrays.unpack; break;
+    case GL_UNPACK_LSB_FIRST: base = GL_PACK_LSB_FIRST; ps = &c.arrays.unpack; break;
+    case GL_UNPACK_ROW_LENGTH: base = GL_PACK_ROW_LENGTH; ps = &c.arrays.unpack; break;
+    case GL_UNPACK_SKIP_ROWS: base = GL_PACK_SKIP_ROWS; ps = &c.arrays.unpack; break;
+    case GL_UNPACK_SKIP_PIXELS: base = GL_PACK_SKIP_PIXELS; ps = &c.arrays.unpack; break;
+    case GL_UNPACK_ALIGNMENT: base = GL_PACK_ALIGNMENT; ps = &c.arrays.unpack; break;
+    case GL_UNPACK_SKIP_IMAGES: base = GL_PACK_SKIP_IMAGES; ps = &c.arrays.unpack; break;
+    case GL_UNPACK_IMAGE_HEIGHT: base = GL_PACK_IMAGE_HEIGHT; ps = &c.arrays.unpack; break;
+    default:
+      c.setError(GL_INVALID_ENUM);
+      return;
+  }
+  switch (base) {
+    case GL_PACK_SWAP_BYTES: ps->swapBytes = param != 0; return;
+    case GL_PACK_LSB_FIRST: ps->lsbFirst = param != 0; return;
+    case GL_PACK_ALIGNMENT:
+      if (param != 1 && param != 2 && param != 4 && param != 8) {
+        c.setError(GL_INVALID_VALUE);
+        return;
+      }
+      ps->alignment = param;
+      return;
+    default:
+      break;
+  }
+  if (param < 0) {
+    c.setError(GL_INVALID_VALUE);
+    return;
+  }
+  switch (base) {
+    case GL_PACK_ROW_LENGTH: ps->rowLength = param; break;
+    case GL_PACK_SKIP_ROWS: ps->skipRows = param; break;
+    case GL_PACK_SKIP_PIXELS: ps->skipPixels = param; break;
+    case GL_PACK_SKIP_IMAGES: ps->skipImages = param; break;
+    case GL_PACK_IMAGE_HEIGHT: ps->imageHeight = param; break;
+  }
+}
+
+}  // namespace
+
+void Context::PixelStorei(GLenum pname, GLint param) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  pixelStore(c, pname, param);
+}
+
+void Context::PixelStoref(GLenum pname, GLfloat param) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  pixelStore(c, pname, static_cast<GLint>(std::lroundf(param)));  // _mesa_PixelStoref
+}
+
+}  // namespace glff
