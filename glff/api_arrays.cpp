@@ -16,16 +16,9 @@
 
 #include "client_arrays.h"
 #include "context_impl.h"
+#include "mesa_rules.h"
 
 namespace glff {
-
-#define GLFF_OUTSIDE_BEGIN_END(c)          \
-  do {                                     \
-    if ((c).insideBeginEnd) {              \
-      (c).setError(GL_INVALID_OPERATION);  \
-      return;                              \
-    }                                      \
-  } while (0)
 
 namespace {
 
@@ -36,13 +29,12 @@ constexpr int64_t kMaxDrawVertices = int64_t(1) << 24;
 // Mesa's MaxVertexAttribStride (GL_MAX_VERTEX_ATTRIB_STRIDE, a 4.4 rule it applies to GL 1.x calls).
 constexpr GLsizei kMaxVertexAttribStride = 2048;
 
-// --- glColor-style conversions (main/macros.h), used by glArrayElement ---
-inline float byteToFloat(GLbyte b) { return (2.0f * b + 1.0f) * (1.0f / 255.0f); }
-inline float ubyteToFloat(GLubyte u) { return static_cast<float>(u) / 255.0f; }
-inline float shortToFloat(GLshort s) { return (2.0f * s + 1.0f) * (1.0f / 65535.0f); }
-inline float ushortToFloat(GLushort s) { return static_cast<float>(s) * (1.0f / 65535.0f); }
-inline float intToFloat(GLint i) { return static_cast<float>((2.0f * i + 1.0f) * (1.0f / 4294967294.0)); }
-inline float uintToFloat(GLuint u) { return static_cast<float>(u * (1.0f / 4294967295.0)); }
+using mesa::byteToFloat;
+using mesa::ubyteToFloat;
+using mesa::shortToFloat;
+using mesa::ushortToFloat;
+using mesa::intToFloat;
+using mesa::uintToFloat;
 
 // --- llvmpipe vertex fetch conversions, used by the draw calls ---
 inline float unormFetch(uint32_t v, int bits) {

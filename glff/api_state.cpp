@@ -12,14 +12,6 @@
 
 namespace glff {
 
-#define GLFF_OUTSIDE_BEGIN_END(c)          \
-  do {                                     \
-    if ((c).insideBeginEnd) {              \
-      (c).setError(GL_INVALID_OPERATION);  \
-      return;                              \
-    }                                      \
-  } while (0)
-
 namespace {
 
 // GL 1.5 table 2.9: a signed integer colour component maps to [-1, 1] by (2c + 1) / (2^32 - 1)

@@ -3,6 +3,7 @@
 // Mesa's vbo module merges them (vbo_exec_api.c vbo_merge_draws), because llvmpipe decides some
 // things per draw (quad diagonal, clipping path).
 #include "context_impl.h"
+#include "mesa_rules.h"
 
 namespace glff {
 
@@ -10,13 +11,12 @@ namespace {
 
 enum AttribBit : unsigned { kAttrColor = 1, kAttrNormal = 2, kAttrSecondary = 4, kAttrEdge = 8 };
 
-// Integer to float conversions of GL 1.5 table 2.9 as Mesa writes them (main/macros.h).
-inline float byteToFloat(GLbyte b) { return (2.0f * b + 1.0f) * (1.0f / 255.0f); }
-inline float ubyteToFloat(GLubyte u) { return static_cast<float>(u) / 255.0f; }
-inline float shortToFloat(GLshort s) { return (2.0f * s + 1.0f) * (1.0f / 65535.0f); }
-inline float ushortToFloat(GLushort s) { return static_cast<float>(s) * (1.0f / 65535.0f); }
-inline float intToFloat(GLint i) { return static_cast<float>((2.0f * i + 1.0f) * (1.0f / 4294967294.0)); }
-inline float uintToFloat(GLuint u) { return static_cast<float>(u * (1.0f / 4294967295.0)); }
+using mesa::byteToFloat;
+using mesa::ubyteToFloat;
+using mesa::shortToFloat;
+using mesa::ushortToFloat;
+using mesa::intToFloat;
+using mesa::uintToFloat;
 
 // An attribute call. Outside glBegin/glEnd, one that is not yet part of the pending vertices'
 // format makes Mesa flush them first (vbo_exec_wrap_upgrade_vertex); inside, it ends merging.

@@ -16,6 +16,15 @@
 
 namespace glff {
 
+// Most GL calls are errors between glBegin and glEnd (GL 1.5 section 2.6.3).
+#define GLFF_OUTSIDE_BEGIN_END(c)          \
+  do {                                     \
+    if ((c).insideBeginEnd) {              \
+      (c).setError(GL_INVALID_OPERATION);  \
+      return;                              \
+    }                                      \
+  } while (0)
+
 struct ContextImpl {
   // --- GL state ---
   Lighting lighting;

@@ -146,6 +146,15 @@ inline float clamp01(float x) {
   return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f;
 }
 
+// --- Integer to float conversions of glColor/glNormal/glLight*iv (GL 1.5 table 2.9) as Mesa's
+// main/macros.h writes them, constants and all (INT_TO_FLOAT's divisor is a double). -------------
+inline float byteToFloat(int8_t b) { return (2.0f * b + 1.0f) * (1.0f / 255.0f); }
+inline float ubyteToFloat(uint8_t u) { return static_cast<float>(u) / 255.0f; }
+inline float shortToFloat(int16_t s) { return (2.0f * s + 1.0f) * (1.0f / 65535.0f); }
+inline float ushortToFloat(uint16_t s) { return static_cast<float>(s) * (1.0f / 65535.0f); }
+inline float intToFloat(int32_t i) { return static_cast<float>((2.0f * i + 1.0f) * (1.0f / 4294967294.0)); }
+inline float uintToFloat(uint32_t u) { return static_cast<float>(u * (1.0f / 4294967295.0)); }
+
 // --- C-side constants (main/light.c, program/prog_statevars.c; Debian amd64 C has no FMA) --------
 
 // NORMALIZE_3FV (main/macros.h): (x*x + y*y) + z*z, then 1.0f/sqrtf, skipped for zero length.
