@@ -282,6 +282,24 @@ void Context::GetDoublev(GLenum pname, GLdouble* params) {
 // --- glGetLightiv / glGetMaterialiv (main/light.c): colours by FLOAT_TO_INT, the rest truncated
 // (lights) or rounded (shininess) ---
 
+namespace {
+
+// Runs the float form of a query and says whether it recorded an error, keeping the rule that the
+// first error sticks.
+template <class Query>
+bool queryFailed(ContextImpl& c, Query query) {
+  const GLenum saved = c.error;
+  c.error = GL_NO_ERROR;
+  query();
+  const GLenum e = c.error;
+  c.error = saved;
+  if (e == GL_NO_ERROR) return false;
+  c.setError(e);
+  return true;
+}
+
+}  // namespace
+
 void Context::GetLightiv(GLenum light, GLenum pname, GLint* params) {
   ContextImpl& c = *impl_;
   if (c.insideBeginEnd) {
@@ -289,15 +307,7 @@ void Context::GetLightiv(GLenum light, GLenum pname, GLint* params) {
     return;
   }
   GLfloat f[4];
-  const GLenum saved = c.error;
-  c.error = GL_NO_ERROR;
-  GetLightfv(light, pname, f);
-  const GLenum e = c.error;
-  c.error = saved;
-  if (e != GL_NO_ERROR) {
-    c.setError(e);
-    return;
-  }
+  if (queryFailed(c, [&] { GetLightfv(light, pname, f); })) return;
   if (!params) return;
   int n = 1;
   switch (pname) {
@@ -330,15 +340,7 @@ void Context::GetMaterialiv(GLenum face, GLenum pname, GLint* params) {
     return;
   }
   GLfloat f[4];
-  const GLenum saved = c.error;
-  c.error = GL_NO_ERROR;
-  GetMaterialfv(face, pname, f);
-  const GLenum e = c.error;
-  c.error = saved;
-  if (e != GL_NO_ERROR) {
-    c.setError(e);
-    return;
-  }
+  if (queryFailed(c, [&] { GetMaterialfv(face, pname, f); })) return;
   if (!params) return;
   if (pname == GL_SHININESS) {
     params[0] = lroundToInt(f[0]);
