@@ -31,7 +31,27 @@ class Generator {
   explicit Generator(uint32_t seed) : rng_(seed) {}
 
   Call next() {
-    switch (pick(24)) {
+    Call c = any();
+    // glMaterial between glBegin and glEnd is a known difference (per-vertex materials are not
+    // implemented; docs/known-differences.md), so the sequences leave it out.
+    while (open_ && c.text.rfind("Material", 0) == 0) c = any();
+    if (c.text == "Begin (left open)") open_ = true;
+    if (c.text == "End" || c.text == "Begin/End") open_ = false;
+    return c;
+  }
+
+ private:
+  bool open_ = false;  // a glBegin of the sequence is still open
+
+  Call any() {
+    switch (pick(26)) {
+      case 24: {
+        static const GLbitfield masks[] = {GL_LIGHTING_BIT, GL_ENABLE_BIT, GL_ALL_ATTRIB_BITS, GL_POLYGON_BIT | GL_DEPTH_BUFFER_BIT,
+                                           GL_TRANSFORM_BIT | GL_VIEWPORT_BIT, GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT};
+        const GLbitfield m = masks[pick(6)];
+        return CALL("PushAttrib", gl.PushAttrib(m));
+      }
+      case 25: return CALL("PopAttrib", gl.PopAttrib());
       case 0: {
         const GLenum c = cap();
         return CALL("Enable " + std::to_string(c), gl.Enable(c));
@@ -129,7 +149,6 @@ class Generator {
     }
   }
 
- private:
   std::mt19937 rng_;
   uint32_t pick(uint32_t n) { return std::uniform_int_distribution<uint32_t>(0, n - 1)(rng_); }
   float val() { return std::uniform_real_distribution<float>(-1, 1)(rng_); }
@@ -164,7 +183,42 @@ class Generator {
 
 }  // namespace
 
+// Renders a sequence in both and says whether the images differ.
+bool imagesDiffer(const std::vector<Call>& seq) {
+  RenderSettings rs;
+  rs.width = rs.height = 32;
+  const Image m = renderMesa(rs, [&](MesaGL& gl) {
+    for (const Call& c : seq) c.mesa(gl);
+    gl.End();
+  });
+  const Image o = renderGlff(rs, [&](glff::Context& gl) {
+    for (const Call& c : seq) c.glff(gl);
+    gl.End();
+  });
+  return m.rgba8 != o.rgba8;
+}
+
+// Drops calls while the images still differ, and prints what is left: a small failing case.
+void minimize(int seed) {
+  Generator g(static_cast<uint32_t>(seed));
+  std::vector<Call> seq;
+  for (int i = 0; i < 60; ++i) seq.push_back(g.next());
+  if (!imagesDiffer(seq)) return;
+  for (size_t i = seq.size(); i-- > 0;) {
+    std::vector<Call> shorter = seq;
+    shorter.erase(shorter.begin() + static_cast<long>(i));
+    if (imagesDiffer(shorter)) seq = shorter;
+  }
+  std::printf("seed %d reduces to:", seed);
+  for (const Call& c : seq) std::printf(" %s;", c.text.c_str());
+  std::printf("\n");
+}
+
 int main(int argc, char** argv) {
+  if (argc > 2 && std::string(argv[1]) == "--minimize") {
+    minimize(std::atoi(argv[2]));
+    return 0;
+  }
   const int seeds = argc > 1 ? std::atoi(argv[1]) : 200;
   const int first = argc > 2 ? std::atoi(argv[2]) : 1;
   const bool verbose = argc > 3 && std::string(argv[3]) == "--verbose";

@@ -242,6 +242,7 @@ void materialfv(ContextImpl& c, GLenum face, GLenum pname, const GLfloat* params
   if (c.insideBeginEnd)
     warnOnce("glMaterial between glBegin and glEnd applies to the whole pending batch, not per vertex (not implemented yet)");
   c.flushVertices();
+  if (!c.insideBeginEnd) c.materialPending = true;
   const auto tracked = c.lighting.trackedMask();
   for (int f = 0; f < 2; ++f) {
     if ((f == 0 && face == GL_BACK) || (f == 1 && face == GL_FRONT)) continue;
@@ -399,6 +400,7 @@ void Context::ColorMaterial(GLenum face, GLenum mode) {
   }
   if (c.lighting.colorMaterialFace == face && c.lighting.colorMaterialMode == mode) return;
   c.flushVertices();
+  c.materialPending = false;  // _mesa_ColorMaterial: FLUSH_CURRENT
   c.lighting.colorMaterialFace = face;
   c.lighting.colorMaterialMode = mode;
   if (c.lighting.colorMaterialEnabled) c.updateColorMaterial();

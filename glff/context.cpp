@@ -39,6 +39,7 @@ void ContextImpl::flushVertices() {
   if (insideBeginEnd) return;
   mergeable = false;
   if (batch.prims.empty()) return;
+  materialPending = false;
   drawBatch(*this);
   perVertexAttribs = 0;
 }

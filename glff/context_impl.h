@@ -11,6 +11,7 @@
 #include <glff/context.h>
 
 #include "client_arrays.h"
+#include "attrib.h"
 #include "framebuffer.h"
 #include "state.h"
 
@@ -40,6 +41,11 @@ struct ContextImpl {
   float lineWidth = 1.0f;
   // GL_MULTISAMPLE starts enabled (GL 1.5 table 6.14; glIsEnabled says so in Mesa).
   std::map<GLenum, bool> storedCaps{{GL_MULTISAMPLE, true}};  // valid capabilities glff records but does not act on yet
+  std::vector<AttribFrame> attribStack;  // glPushAttrib
+  // A glMaterial outside glBegin/glEnd that Mesa's vbo module still holds as a current value: it
+  // reaches the light state at the next FLUSH_CURRENT or draw, and so survives a glPopAttrib that
+  // does not flush first (api_attrib.cpp).
+  bool materialPending = false;
   ClientArrays arrays;  // vertex arrays, pixel store, client attribute stack (client_arrays.h)
 
   GLenum matrixMode = GL_MODELVIEW;

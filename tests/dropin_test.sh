@@ -17,7 +17,9 @@ cc "$prog" -o "$work/with_glff" $(pkg-config --cflags --libs glff-osmesa) -lGLU
 "$work/with_mesa" "$work/mesa.rgba"
 "$work/with_glff" "$work/glff.rgba" | tee "$work/renderer.txt"
 grep -q glff "$work/renderer.txt" || { echo "FAIL: the glff build did not run glff"; exit 1; }
-if ! ldd "$work/with_glff" | grep -q libglff-osmesa; then echo "FAIL: not linked to glff"; exit 1; fi
+# (ldd's output is captured first: grep -q closing the pipe early would fail it under pipefail)
+libs=$(ldd "$work/with_glff")
+if ! grep -q libglff-osmesa <<<"$libs"; then echo "FAIL: not linked to glff"; exit 1; fi
 if cmp -s "$work/mesa.rgba" "$work/glff.rgba"; then
   echo "drop-in: identical colour and depth buffers ($(stat -c %s "$work/glff.rgba") bytes)"
 else
