@@ -622,21 +622,14 @@ void Context::DrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei c
                                 const GLvoid* indices) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  c.flushVertices();
-  if (end < start || count < 0) {
+  if (end < start) {
+    c.flushVertices();
     c.setError(GL_INVALID_VALUE);
     return;
   }
-  bool drawable;
-  GLenum e = drawModeError(mode, drawable);
-  if (!e) e = indexTypeError(type);
-  if (e) {
-    c.setError(e);
-    return;
-  }
-  // llvmpipe reads user arrays without bounds, so indices outside [start, end] draw as they
-  // would with glDrawElements (undefined in GL; this is what Mesa does).
-  if (drawable) drawIndexed(c, mode, count, type, indices);
+  // Otherwise exactly glDrawElements: llvmpipe reads user arrays without bounds, so indices
+  // outside [start, end] draw as they would there (undefined in GL; this is what Mesa does).
+  DrawElements(mode, count, type, indices);
 }
 
 // --- Client attribute stack (main/attrib.c) ---
