@@ -253,6 +253,16 @@ void warnPrimitiveRestart(ContextImpl& c) {
   if (c.arrays.primitiveRestart) warnUnimplemented("GL_PRIMITIVE_RESTART_NV (ignored)");
 }
 
+// Element k of an index array of `type` (GL_UNSIGNED_BYTE, _SHORT or _INT).
+int64_t elementIndex(GLenum type, const GLvoid* indices, GLsizei k) {
+  const uint8_t* ip = static_cast<const uint8_t*>(indices);
+  switch (type) {
+    case GL_UNSIGNED_BYTE: return ip[k];
+    case GL_UNSIGNED_SHORT: return load<uint16_t>(ip + 2 * static_cast<size_t>(k));
+    default: return load<uint32_t>(ip + 4 * static_cast<size_t>(k));
+  }
+}
+
 // glDrawElements and glDrawRangeElements after validation.
 void drawIndexed(ContextImpl& c, GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
   if (count == 0) return;
@@ -265,16 +275,7 @@ void drawIndexed(ContextImpl& c, GLenum mode, GLsizei count, GLenum type, const 
   if (tooMany(count)) return;
   warnPrimitiveRestart(c);
   beginDraw(c, mode, true);
-  const uint8_t* ip = static_cast<const uint8_t*>(indices);
-  for (GLsizei k = 0; k < count; ++k) {
-    int64_t i;
-    switch (type) {
-      case GL_UNSIGNED_BYTE: i = ip[k]; break;
-      case GL_UNSIGNED_SHORT: i = load<uint16_t>(ip + 2 * static_cast<size_t>(k)); break;
-      default: i = load<uint32_t>(ip + 4 * static_cast<size_t>(k)); break;
-    }
-    emitVertex(c, s, i);
-  }
+  for (GLsizei k = 0; k < count; ++k) emitVertex(c, s, elementIndex(type, indices, k));
   endDraw(c);
 }
 
@@ -348,6 +349,30 @@ const char* capName(GLenum cap) {
   }
 }
 
+// A draw compiled into a display list (save_DrawArrays, save_DrawElementsBaseVertex): after
+// Mesa's compile-time checks, each element is emitted with glArrayElement's calls between a
+// glBegin and a glEnd whose vertices leave the current attributes alone when replayed. Under
+// GL_COMPILE_AND_EXECUTE those calls also run now, as Mesa's loopback replay of the node does.
+template <class Element>
+void compileDraw(Context& self, GLenum mode, GLsizei count, GLenum modeError, Element element) {
+  ContextImpl& c = self.impl();
+  bool drawable;
+  if (GLenum e = drawModeError(mode, drawable)) return listCompileError(c, e);
+  if (count < 0) return listCompileError(c, GL_INVALID_VALUE);
+  if (modeError) return listCompileError(c, modeError);
+  if (!drawable) return;
+  const bool now = listBegin(c, mode, /*noCurrentUpdate=*/true);
+  if (now) {
+    ListInternalScope running(c.lists);
+    self.Begin(mode);
+  }
+  for (GLsizei k = 0; k < count; ++k) self.ArrayElement(element(k));
+  if (listEnd(c)) {
+    ListInternalScope running(c.lists);
+    self.End();
+  }
+}
+
 }  // namespace
 
 int ClientArray::elementBytes() const {
@@ -389,13 +414,13 @@ bool setClientState(ContextImpl& c, GLenum cap, bool on) {
 
 // --- Enables ---
 
-void Context::EnableClientState(GLenum cap) {
+void Context::exec_EnableClientState(GLenum cap) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!setClientState(c, cap, true)) c.setError(GL_INVALID_ENUM);
 }
 
-void Context::DisableClientState(GLenum cap) {
+void Context::exec_DisableClientState(GLenum cap) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!setClientState(c, cap, false)) c.setError(GL_INVALID_ENUM);
@@ -403,59 +428,59 @@ void Context::DisableClientState(GLenum cap) {
 
 // --- Pointers (legal types: _mesa_VertexPointer etc. for a desktop compatibility context) ---
 
-void Context::VertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+void Context::exec_VertexPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   setPointer(c, kVertexArray, kS | kI | kF | kD | kH | kPacked, 2, 4, false, size, type, stride, ptr);
 }
 
-void Context::NormalPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
+void Context::exec_NormalPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   // Packed types need size 4 and the normal's size is 3: Mesa says GL_INVALID_OPERATION.
   setPointer(c, kNormalArray, kB | kS | kI | kF | kD | kH | kPacked, 3, 3, false, 3, type, stride, ptr);
 }
 
-void Context::ColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+void Context::exec_ColorPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   setPointer(c, kColorArray, kB | kUB | kS | kUS | kI | kUI | kF | kD | kH | kPacked, 3, 4, true,
              size, type, stride, ptr);
 }
 
-void Context::SecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const void* ptr) {
+void Context::exec_SecondaryColorPointer(GLint size, GLenum type, GLsizei stride, const void* ptr) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   setPointer(c, kSecondaryColorArray,
              kB | kUB | kS | kUS | kI | kUI | kF | kD | kH | kPacked, 3, 4, true, size, type, stride, ptr);
 }
 
-void Context::EdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
+void Context::exec_EdgeFlagPointer(GLsizei stride, const GLvoid* ptr) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   setPointer(c, kEdgeFlagArray, kUB, 1, 1, false, 1, GL_UNSIGNED_BYTE, stride, ptr);
 }
 
-void Context::TexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
+void Context::exec_TexCoordPointer(GLint size, GLenum type, GLsizei stride, const GLvoid* ptr) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   setPointer(c, kTexCoordArray, kS | kI | kF | kD | kH | kPacked, 1, 4, false, size, type,
              stride, ptr);
 }
 
-void Context::IndexPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
+void Context::exec_IndexPointer(GLenum type, GLsizei stride, const GLvoid* ptr) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   setPointer(c, kIndexArray, kUB | kS | kI | kF | kD, 1, 1, false, 1, type, stride, ptr);
 }
 
-void Context::FogCoordPointer(GLenum type, GLsizei stride, const void* ptr) {
+void Context::exec_FogCoordPointer(GLenum type, GLsizei stride, const void* ptr) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   setPointer(c, kFogCoordArray, kF | kD | kH, 1, 1, false, 1, type, stride, ptr);
 }
 
-void Context::GetPointerv(GLenum pname, GLvoid** params) {
+void Context::exec_GetPointerv(GLenum pname, GLvoid** params) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   const void* p = nullptr;
@@ -480,7 +505,7 @@ void Context::GetPointerv(GLenum pname, GLvoid** params) {
 
 // --- glInterleavedArrays (GL 1.5 table 2.5; _mesa_get_interleaved_layout) ---
 
-void Context::InterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
+void Context::exec_InterleavedArrays(GLenum format, GLsizei stride, const GLvoid* pointer) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   struct Layout {
@@ -545,7 +570,7 @@ void Context::InterleavedArrays(GLenum format, GLsizei stride, const GLvoid* poi
 
 // --- glArrayElement: the immediate-mode calls for element i (_mesa_array_element) ---
 
-void Context::ArrayElement(GLint i) {
+void Context::exec_ArrayElement(GLint i) {
   ContextImpl& c = *impl_;
   auto& A = c.arrays.a;
   if (i < 0) return;  // Mesa would read before the arrays
@@ -576,8 +601,9 @@ void Context::ArrayElement(GLint i) {
 
 // --- Draws ---
 
-void Context::DrawArrays(GLenum mode, GLint first, GLsizei count) {
+void Context::exec_DrawArrays(GLenum mode, GLint first, GLsizei count) {
   ContextImpl& c = *impl_;
+  if (listRecording(c)) return compileDraw(*this, mode, count, 0, [first](GLsizei k) { return first + k; });
   GLFF_OUTSIDE_BEGIN_END(c);
   c.flushVertices();  // FLUSH_FOR_DRAW comes before validation
   if (count < 0) {
@@ -600,8 +626,14 @@ void Context::DrawArrays(GLenum mode, GLint first, GLsizei count) {
   endDraw(c);
 }
 
-void Context::DrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
+void Context::exec_DrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
   ContextImpl& c = *impl_;
+  if (listRecording(c)) {
+    // save_DrawElementsBaseVertex reports a bad index type as GL_INVALID_VALUE.
+    if (!indices && count > 0) return warnUnimplemented("glDrawElements with null indices in a display list (ignored)");
+    return compileDraw(*this, mode, count, indexTypeError(type) ? GL_INVALID_VALUE : 0,
+                       [=](GLsizei k) { return static_cast<GLint>(elementIndex(type, indices, k)); });
+  }
   GLFF_OUTSIDE_BEGIN_END(c);
   c.flushVertices();
   if (count < 0) {
@@ -618,9 +650,18 @@ void Context::DrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid
   if (drawable) drawIndexed(c, mode, count, type, indices);
 }
 
-void Context::DrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
+void Context::exec_DrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei count, GLenum type,
                                 const GLvoid* indices) {
   ContextImpl& c = *impl_;
+  if (listRecording(c)) {
+    // save_DrawRangeElements: mode, count, type (GL_INVALID_ENUM here), then the range.
+    bool drawable;
+    if (GLenum e = drawModeError(mode, drawable)) return listCompileError(c, e);
+    if (count < 0) return listCompileError(c, GL_INVALID_VALUE);
+    if (indexTypeError(type)) return listCompileError(c, GL_INVALID_ENUM);
+    if (end < start) return listCompileError(c, GL_INVALID_VALUE);
+    return DrawElements(mode, count, type, indices);
+  }
   GLFF_OUTSIDE_BEGIN_END(c);
   if (end < start) {
     c.flushVertices();
@@ -634,7 +675,7 @@ void Context::DrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsizei c
 
 // --- Client attribute stack (main/attrib.c) ---
 
-void Context::PushClientAttrib(GLbitfield mask) {
+void Context::exec_PushClientAttrib(GLbitfield mask) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   ClientArrays& s = c.arrays;
@@ -645,7 +686,7 @@ void Context::PushClientAttrib(GLbitfield mask) {
   s.stack.push_back(ClientArrays::Saved{mask, s.a, s.primitiveRestart, s.pack, s.unpack});
 }
 
-void Context::PopClientAttrib() {
+void Context::exec_PopClientAttrib() {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   ClientArrays& s = c.arrays;
@@ -717,13 +758,13 @@ void pixelStore(ContextImpl& c, GLenum pname, GLint param) {
 
 }  // namespace
 
-void Context::PixelStorei(GLenum pname, GLint param) {
+void Context::exec_PixelStorei(GLenum pname, GLint param) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   pixelStore(c, pname, param);
 }
 
-void Context::PixelStoref(GLenum pname, GLfloat param) {
+void Context::exec_PixelStoref(GLenum pname, GLfloat param) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   pixelStore(c, pname, static_cast<GLint>(std::lroundf(param)));  // _mesa_PixelStoref

@@ -39,7 +39,7 @@ void restoreEnables(ContextImpl& c, const Enables& e) {
 
 }  // namespace
 
-void Context::PushAttrib(GLbitfield mask) {
+void Context::exec_PushAttrib(GLbitfield mask) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   auto& stack = c.attribStack;
@@ -47,10 +47,10 @@ void Context::PushAttrib(GLbitfield mask) {
   if (mask & (GL_LIGHTING_BIT | GL_CURRENT_BIT)) c.materialPending = false;  // FLUSH_CURRENT (attrib.c)
   stack.push_back(AttribFrame{mask, c.current, enablesOf(c), c.lighting, c.matrixMode, c.lighting.normalize,
                         c.lighting.rescaleNormal, c.polygon, c.depth, c.colorOps, c.clearColor, c.dither,
-                        c.viewport, c.scissor, c.pointSize, c.lineWidth});
+                        c.viewport, c.scissor, c.pointSize, c.lineWidth, c.lists.base});
 }
 
-void Context::PopAttrib() {
+void Context::exec_PopAttrib() {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   auto& stack = c.attribStack;
@@ -92,6 +92,7 @@ void Context::PopAttrib() {
   if (m & GL_SCISSOR_BIT) c.scissor = s.scissor;
   if (m & GL_POINT_BIT) c.pointSize = s.pointSize;
   if (m & GL_LINE_BIT) c.lineWidth = s.lineWidth;
+  if (m & GL_LIST_BIT) c.lists.base = s.listBase;
 }
 
 }  // namespace glff

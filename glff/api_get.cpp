@@ -178,6 +178,10 @@ bool query(ContextImpl& c, GLenum pname, Value& out) {
     case GL_COLOR_MATERIAL_FACE: out.set(Kind::Enum, {double(L.colorMaterialFace)}); return true;
     case GL_COLOR_MATERIAL_PARAMETER: out.set(Kind::Enum, {double(L.colorMaterialMode)}); return true;
     case GL_MAX_LIGHTS: out.set(Kind::Int, {kMaxLights}); return true;
+    case GL_LIST_INDEX: out.set(Kind::Int, {double(c.lists.name)}); return true;
+    case GL_LIST_MODE: out.set(Kind::Enum, {double(c.lists.mode)}); return true;
+    case GL_LIST_BASE: out.set(Kind::Int, {double(c.lists.base)}); return true;
+    case GL_MAX_LIST_NESTING: out.set(Kind::Int, {64}); return true;
     case GL_CULL_FACE_MODE: out.set(Kind::Enum, {double(c.polygon.cullFace)}); return true;
     case GL_FRONT_FACE: out.set(Kind::Enum, {double(c.polygon.frontFace)}); return true;
     case GL_POLYGON_MODE: out.set(Kind::Enum, {double(c.polygon.modeFront), double(c.polygon.modeBack)}); return true;
@@ -247,13 +251,13 @@ bool lookup(Context& ctx, ContextImpl& c, GLenum pname, Value& out) {
 
 }  // namespace
 
-void Context::GetBooleanv(GLenum pname, GLboolean* params) {
+void Context::exec_GetBooleanv(GLenum pname, GLboolean* params) {
   Value v;
   if (!lookup(*this, *impl_, pname, v) || !params) return;
   for (int i = 0; i < v.n; ++i) params[i] = v.v[i] != 0.0 || std::isnan(v.v[i]) ? GL_TRUE : GL_FALSE;
 }
 
-void Context::GetIntegerv(GLenum pname, GLint* params) {
+void Context::exec_GetIntegerv(GLenum pname, GLint* params) {
   Value v;
   if (!lookup(*this, *impl_, pname, v) || !params) return;
   for (int i = 0; i < v.n; ++i) {
@@ -267,13 +271,13 @@ void Context::GetIntegerv(GLenum pname, GLint* params) {
   }
 }
 
-void Context::GetFloatv(GLenum pname, GLfloat* params) {
+void Context::exec_GetFloatv(GLenum pname, GLfloat* params) {
   Value v;
   if (!lookup(*this, *impl_, pname, v) || !params) return;
   for (int i = 0; i < v.n; ++i) params[i] = static_cast<GLfloat>(v.v[i]);
 }
 
-void Context::GetDoublev(GLenum pname, GLdouble* params) {
+void Context::exec_GetDoublev(GLenum pname, GLdouble* params) {
   Value v;
   if (!lookup(*this, *impl_, pname, v) || !params) return;
   for (int i = 0; i < v.n; ++i) params[i] = v.v[i];
@@ -300,7 +304,7 @@ bool queryFailed(ContextImpl& c, Query query) {
 
 }  // namespace
 
-void Context::GetLightiv(GLenum light, GLenum pname, GLint* params) {
+void Context::exec_GetLightiv(GLenum light, GLenum pname, GLint* params) {
   ContextImpl& c = *impl_;
   if (c.insideBeginEnd) {
     c.setError(GL_INVALID_OPERATION);
@@ -321,7 +325,7 @@ void Context::GetLightiv(GLenum light, GLenum pname, GLint* params) {
   for (int i = 0; i < n; ++i) params[i] = truncToInt(f[i]);
 }
 
-void Context::GetMaterialiv(GLenum face, GLenum pname, GLint* params) {
+void Context::exec_GetMaterialiv(GLenum face, GLenum pname, GLint* params) {
   ContextImpl& c = *impl_;
   if (c.insideBeginEnd) {
     c.setError(GL_INVALID_OPERATION);
@@ -357,8 +361,8 @@ bool knownUntracked(GLenum pname) {
   static const GLenum known[] = {
       GL_CURRENT_INDEX, GL_CURRENT_TEXTURE_COORDS, GL_CURRENT_RASTER_COLOR, GL_CURRENT_RASTER_INDEX,
       GL_CURRENT_RASTER_TEXTURE_COORDS, GL_CURRENT_RASTER_POSITION, GL_CURRENT_RASTER_POSITION_VALID,
-      GL_CURRENT_RASTER_DISTANCE, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT, GL_LIST_MODE,
-      GL_MAX_LIST_NESTING, GL_LIST_BASE, GL_LIST_INDEX, GL_FOG_INDEX, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END,
+      GL_CURRENT_RASTER_DISTANCE, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT,
+      GL_FOG_INDEX, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END,
       GL_FOG_MODE, GL_FOG_COLOR, GL_ACCUM_CLEAR_VALUE, GL_STENCIL_CLEAR_VALUE, GL_STENCIL_FUNC,
       GL_STENCIL_VALUE_MASK, GL_STENCIL_FAIL, GL_STENCIL_PASS_DEPTH_FAIL, GL_STENCIL_PASS_DEPTH_PASS,
       GL_STENCIL_REF, GL_STENCIL_WRITEMASK, GL_ATTRIB_STACK_DEPTH, GL_ALPHA_TEST_FUNC, GL_ALPHA_TEST_REF,

@@ -1,5 +1,6 @@
 // The matrix stacks (GL 1.5 section 2.11.2). The arithmetic and Mesa's flag bookkeeping are in
 // matrix.cpp; this file adds the stacks, the current mode and the errors (main/matrix.c).
+#include <array>
 #include "context_impl.h"
 
 namespace glff {
@@ -21,7 +22,7 @@ void onTop(ContextImpl& c, Op op) {
 
 }  // namespace
 
-void Context::MatrixMode(GLenum mode) {
+void Context::exec_MatrixMode(GLenum mode) {
   ContextImpl& c = *impl_;
   if (c.insideBeginEnd) {
     c.setError(GL_INVALID_OPERATION);
@@ -34,7 +35,7 @@ void Context::MatrixMode(GLenum mode) {
   c.matrixMode = mode;
 }
 
-void Context::PushMatrix() {
+void Context::exec_PushMatrix() {
   ContextImpl& c = *impl_;
   if (c.insideBeginEnd) {
     c.setError(GL_INVALID_OPERATION);
@@ -49,7 +50,7 @@ void Context::PushMatrix() {
   s.stack.push_back(s.top());
 }
 
-void Context::PopMatrix() {
+void Context::exec_PopMatrix() {
   ContextImpl& c = *impl_;
   if (c.insideBeginEnd) {
     c.setError(GL_INVALID_OPERATION);
@@ -64,53 +65,69 @@ void Context::PopMatrix() {
   s.stack.pop_back();
 }
 
-void Context::LoadIdentity() { onTop(*impl_, [](Matrix& m) { return apiLoadIdentity(m); }); }
-void Context::LoadMatrixf(const GLfloat* m) {
+void Context::exec_LoadIdentity() { onTop(*impl_, [](Matrix& m) { return apiLoadIdentity(m); }); }
+// A matrix argument, copied into a display list being compiled.
+template <class T>
+std::array<T, 16> copy16(const T* m) {
+  std::array<T, 16> a;
+  std::copy(m, m + 16, a.begin());
+  return a;
+}
+
+void Context::exec_LoadMatrixf(const GLfloat* m) {
+  if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.LoadMatrixf(a.data()); })) return;
   if (m) onTop(*impl_, [m](Matrix& t) { return apiLoadMatrixf(t, m); });
 }
-void Context::LoadMatrixd(const GLdouble* m) {
+void Context::exec_LoadMatrixd(const GLdouble* m) {
+  if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.LoadMatrixd(a.data()); })) return;
   if (m) onTop(*impl_, [m](Matrix& t) { return apiLoadMatrixd(t, m); });
 }
-void Context::MultMatrixf(const GLfloat* m) {
+void Context::exec_MultMatrixf(const GLfloat* m) {
+  if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.MultMatrixf(a.data()); })) return;
   if (m) onTop(*impl_, [m](Matrix& t) { return apiMultMatrixf(t, m); });
 }
-void Context::MultMatrixd(const GLdouble* m) {
+void Context::exec_MultMatrixd(const GLdouble* m) {
+  if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.MultMatrixd(a.data()); })) return;
   if (m) onTop(*impl_, [m](Matrix& t) { return apiMultMatrixd(t, m); });
 }
-void Context::LoadTransposeMatrixf(const GLfloat* m) {
+void Context::exec_LoadTransposeMatrixf(const GLfloat* m) {
+  if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.LoadTransposeMatrixf(a.data()); })) return;
   if (m) onTop(*impl_, [m](Matrix& t) { return apiLoadTransposeMatrixf(t, m); });
 }
-void Context::LoadTransposeMatrixd(const GLdouble* m) {
+void Context::exec_LoadTransposeMatrixd(const GLdouble* m) {
+  if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.LoadTransposeMatrixd(a.data()); })) return;
   if (m) onTop(*impl_, [m](Matrix& t) { return apiLoadTransposeMatrixd(t, m); });
 }
-void Context::MultTransposeMatrixf(const GLfloat* m) {
+void Context::exec_MultTransposeMatrixf(const GLfloat* m) {
+  if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.MultTransposeMatrixf(a.data()); })) return;
   if (m) onTop(*impl_, [m](Matrix& t) { return apiMultTransposeMatrixf(t, m); });
 }
-void Context::MultTransposeMatrixd(const GLdouble* m) {
+void Context::exec_MultTransposeMatrixd(const GLdouble* m) {
+  if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.MultTransposeMatrixd(a.data()); })) return;
   if (m) onTop(*impl_, [m](Matrix& t) { return apiMultTransposeMatrixd(t, m); });
 }
-void Context::Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) {
+void Context::exec_Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) {
   onTop(*impl_, [=](Matrix& t) { return apiRotatef(t, a, x, y, z); });
 }
-void Context::Rotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
+void Context::exec_Rotated(GLdouble a, GLdouble x, GLdouble y, GLdouble z) {
   onTop(*impl_, [=](Matrix& t) { return apiRotated(t, a, x, y, z); });
 }
-void Context::Translatef(GLfloat x, GLfloat y, GLfloat z) {
+void Context::exec_Translatef(GLfloat x, GLfloat y, GLfloat z) {
   onTop(*impl_, [=](Matrix& t) { return apiTranslatef(t, x, y, z); });
 }
-void Context::Translated(GLdouble x, GLdouble y, GLdouble z) {
+void Context::exec_Translated(GLdouble x, GLdouble y, GLdouble z) {
   onTop(*impl_, [=](Matrix& t) { return apiTranslated(t, x, y, z); });
 }
-void Context::Scalef(GLfloat x, GLfloat y, GLfloat z) {
+void Context::exec_Scalef(GLfloat x, GLfloat y, GLfloat z) {
   onTop(*impl_, [=](Matrix& t) { return apiScalef(t, x, y, z); });
 }
-void Context::Scaled(GLdouble x, GLdouble y, GLdouble z) {
+void Context::exec_Scaled(GLdouble x, GLdouble y, GLdouble z) {
   onTop(*impl_, [=](Matrix& t) { return apiScaled(t, x, y, z); });
 }
-void Context::Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+void Context::exec_Frustum(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
   onTop(*impl_, [=](Matrix& m) { return apiFrustum(m, l, r, b, t, n, f); });
 }
-void Context::Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
+void Context::exec_Ortho(GLdouble l, GLdouble r, GLdouble b, GLdouble t, GLdouble n, GLdouble f) {
   onTop(*impl_, [=](Matrix& m) { return apiOrtho(m, l, r, b, t, n, f); });
 }
 

@@ -65,7 +65,7 @@ uint8_t floatToUbyte(float v) {
 
 }  // namespace
 
-void Context::ReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
+void Context::exec_ReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum format, GLenum type,
                          GLvoid* pixels) {
   ContextImpl& c = *impl_;
   if (c.insideBeginEnd) {

@@ -217,6 +217,7 @@ void lightModelfv(ContextImpl& c, GLenum pname, const GLfloat* params) {
 // glMaterial (vbo_attrib_tmp.h Materialfv): allowed inside glBegin/glEnd; the attributes that
 // colour material tracks are not changed.
 void materialfv(ContextImpl& c, GLenum face, GLenum pname, const GLfloat* params) {
+  if (listRecording(c) && !listMaterial(c, face, pname, params)) return;
   if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) {
     c.setError(GL_INVALID_ENUM);
     return;
@@ -278,9 +279,9 @@ bool isColorParam(GLenum pname) {
 
 // --- Enables ---
 
-void Context::Enable(GLenum cap) { setCapability(*impl_, cap, true); }
-void Context::Disable(GLenum cap) { setCapability(*impl_, cap, false); }
-GLboolean Context::IsEnabled(GLenum cap) {
+void Context::exec_Enable(GLenum cap) { setCapability(*impl_, cap, true); }
+void Context::exec_Disable(GLenum cap) { setCapability(*impl_, cap, false); }
+GLboolean Context::exec_IsEnabled(GLenum cap) {
   ContextImpl& c = *impl_;
   if (c.insideBeginEnd) {
     c.setError(GL_INVALID_OPERATION);
@@ -298,17 +299,49 @@ GLboolean Context::IsEnabled(GLenum cap) {
 
 // --- Lights ---
 
-void Context::Lightfv(GLenum light, GLenum pname, const GLfloat* params) {
+namespace {
+
+// How many values glLight and glLightModel read for a pname (save_Lightfv, save_LightModelfv).
+int lightParamCount(GLenum pname) {
+  switch (pname) {
+    case GL_AMBIENT: case GL_DIFFUSE: case GL_SPECULAR: case GL_POSITION: return 4;
+    case GL_SPOT_DIRECTION: return 3;
+    case GL_SPOT_EXPONENT: case GL_SPOT_CUTOFF: case GL_CONSTANT_ATTENUATION: case GL_LINEAR_ATTENUATION:
+    case GL_QUADRATIC_ATTENUATION: return 1;
+    default: return 0;
+  }
+}
+int lightModelParamCount(GLenum pname) { return pname == GL_LIGHT_MODEL_AMBIENT ? 4 : 1; }
+
+// The values a pointer argument holds, copied into a display list being compiled.
+template <class T>
+std::array<T, 4> copy4(const T* p, int n) {
+  std::array<T, 4> a{};
+  std::copy(p, p + n, a.begin());
+  return a;
+}
+
+}  // namespace
+
+void Context::exec_Lightfv(GLenum light, GLenum pname, const GLfloat* params) {
+  if (params && !listCompileState(*impl_, [=, a = copy4(params, lightParamCount(pname))](Context& x) {
+        x.Lightfv(light, pname, a.data());
+      }))
+    return;
   GLFF_OUTSIDE_BEGIN_END(*impl_);
   if (!params) return;
   lightfv(*impl_, light, pname, params);
 }
-void Context::Lightf(GLenum light, GLenum pname, GLfloat param) {
+void Context::exec_Lightf(GLenum light, GLenum pname, GLfloat param) {
   GLFF_OUTSIDE_BEGIN_END(*impl_);
   const GLfloat p[4] = {param, 0, 0, 0};
   lightfv(*impl_, light, pname, p);
 }
-void Context::Lightiv(GLenum light, GLenum pname, const GLint* params) {
+void Context::exec_Lightiv(GLenum light, GLenum pname, const GLint* params) {
+  if (params && !listCompileState(*impl_, [=, a = copy4(params, lightParamCount(pname))](Context& x) {
+        x.Lightiv(light, pname, a.data());
+      }))
+    return;
   GLFF_OUTSIDE_BEGIN_END(*impl_);
   if (!params) return;
   GLfloat p[4] = {0, 0, 0, 0};
@@ -329,21 +362,29 @@ void Context::Lightiv(GLenum light, GLenum pname, const GLint* params) {
   }
   lightfv(*impl_, light, pname, p);
 }
-void Context::Lighti(GLenum light, GLenum pname, GLint param) {
+void Context::exec_Lighti(GLenum light, GLenum pname, GLint param) {
   const GLint p[4] = {param, 0, 0, 0};
   Lightiv(light, pname, p);
 }
 
-void Context::LightModelfv(GLenum pname, const GLfloat* params) {
+void Context::exec_LightModelfv(GLenum pname, const GLfloat* params) {
+  if (params && !listCompileState(*impl_, [=, a = copy4(params, lightModelParamCount(pname))](Context& x) {
+        x.LightModelfv(pname, a.data());
+      }))
+    return;
   GLFF_OUTSIDE_BEGIN_END(*impl_);
   if (!params) return;
   lightModelfv(*impl_, pname, params);
 }
-void Context::LightModelf(GLenum pname, GLfloat param) {
+void Context::exec_LightModelf(GLenum pname, GLfloat param) {
   const GLfloat p[4] = {param, 0, 0, 0};
   LightModelfv(pname, p);
 }
-void Context::LightModeliv(GLenum pname, const GLint* params) {
+void Context::exec_LightModeliv(GLenum pname, const GLint* params) {
+  if (params && !listCompileState(*impl_, [=, a = copy4(params, lightModelParamCount(pname))](Context& x) {
+        x.LightModeliv(pname, a.data());
+      }))
+    return;
   GLFF_OUTSIDE_BEGIN_END(*impl_);
   if (!params) return;
   GLfloat p[4] = {0, 0, 0, 0};
@@ -354,22 +395,22 @@ void Context::LightModeliv(GLenum pname, const GLint* params) {
   }
   lightModelfv(*impl_, pname, p);
 }
-void Context::LightModeli(GLenum pname, GLint param) {
+void Context::exec_LightModeli(GLenum pname, GLint param) {
   const GLint p[4] = {param, 0, 0, 0};
   LightModeliv(pname, p);
 }
 
 // --- Materials ---
 
-void Context::Materialfv(GLenum face, GLenum pname, const GLfloat* params) {
+void Context::exec_Materialfv(GLenum face, GLenum pname, const GLfloat* params) {
   if (!params) return;
   materialfv(*impl_, face, pname, params);
 }
-void Context::Materialf(GLenum face, GLenum pname, GLfloat param) {
+void Context::exec_Materialf(GLenum face, GLenum pname, GLfloat param) {
   const GLfloat p[4] = {param, 0, 0, 0};
   materialfv(*impl_, face, pname, p);
 }
-void Context::Materialiv(GLenum face, GLenum pname, const GLint* params) {
+void Context::exec_Materialiv(GLenum face, GLenum pname, const GLint* params) {
   if (!params) return;
   GLfloat p[4] = {0, 0, 0, 0};
   if (isColorParam(pname)) {
@@ -381,12 +422,12 @@ void Context::Materialiv(GLenum face, GLenum pname, const GLint* params) {
   }
   materialfv(*impl_, face, pname, p);
 }
-void Context::Materiali(GLenum face, GLenum pname, GLint param) {
+void Context::exec_Materiali(GLenum face, GLenum pname, GLint param) {
   const GLint p[4] = {param, 0, 0, 0};
   Materialiv(face, pname, p);
 }
 
-void Context::ColorMaterial(GLenum face, GLenum mode) {
+void Context::exec_ColorMaterial(GLenum face, GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) {
@@ -406,7 +447,7 @@ void Context::ColorMaterial(GLenum face, GLenum mode) {
   if (c.lighting.colorMaterialEnabled) c.updateColorMaterial();
 }
 
-void Context::GetLightfv(GLenum light, GLenum pname, GLfloat* params) {
+void Context::exec_GetLightfv(GLenum light, GLenum pname, GLfloat* params) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!isLight(light) || !params) {
@@ -429,7 +470,7 @@ void Context::GetLightfv(GLenum light, GLenum pname, GLfloat* params) {
   }
 }
 
-void Context::GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
+void Context::exec_GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (face != GL_FRONT && face != GL_BACK) {
@@ -450,53 +491,53 @@ void Context::GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
 
 // --- Rasterization state ---
 
-void Context::ShadeModel(GLenum mode) {
+void Context::exec_ShadeModel(GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!oneOf(mode, {GL_FLAT, GL_SMOOTH})) return c.setError(GL_INVALID_ENUM);
   setState(c, c.lighting.shadeModel, mode);
 }
 
-void Context::CullFace(GLenum mode) {
+void Context::exec_CullFace(GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!oneOf(mode, {GL_FRONT, GL_BACK, GL_FRONT_AND_BACK})) return c.setError(GL_INVALID_ENUM);
   setState(c, c.polygon.cullFace, mode);
 }
 
-void Context::FrontFace(GLenum mode) {
+void Context::exec_FrontFace(GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!oneOf(mode, {GL_CW, GL_CCW})) return c.setError(GL_INVALID_ENUM);
   setState(c, c.polygon.frontFace, mode);
 }
 
-void Context::DepthFunc(GLenum func) {
+void Context::exec_DepthFunc(GLenum func) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!oneOf(func, {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS})) return c.setError(GL_INVALID_ENUM);
   setState(c, c.depth.func, func);
 }
 
-void Context::DepthMask(GLboolean flag) {
+void Context::exec_DepthMask(GLboolean flag) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   setState(c, c.depth.writeMask, flag != GL_FALSE);
 }
 
-void Context::ClearDepth(GLclampd depth) {
+void Context::exec_ClearDepth(GLclampd depth) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   c.depth.clear = std::clamp(depth, 0.0, 1.0);
 }
 
-void Context::ClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+void Context::exec_ClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   c.clearColor = {r, g, b, a};
 }
 
-void Context::Clear(GLbitfield mask) {
+void Context::exec_Clear(GLbitfield mask) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (mask & ~static_cast<GLbitfield>(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT | GL_STENCIL_BUFFER_BIT |
@@ -538,7 +579,7 @@ void Context::Clear(GLbitfield mask) {
   }
 }
 
-void Context::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
+void Context::exec_Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (width < 0 || height < 0) {
@@ -553,7 +594,7 @@ void Context::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
   c.viewport.height = std::min<GLsizei>(height, 16384);
 }
 
-void Context::DepthRange(GLclampd nearVal, GLclampd farVal) {
+void Context::exec_DepthRange(GLclampd nearVal, GLclampd farVal) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   c.flushVertices();
@@ -561,7 +602,7 @@ void Context::DepthRange(GLclampd nearVal, GLclampd farVal) {
   c.viewport.farVal = std::clamp(farVal, 0.0, 1.0);
 }
 
-void Context::Scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
+void Context::exec_Scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (width < 0 || height < 0) {
@@ -575,7 +616,7 @@ void Context::Scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
   c.scissor.height = height;
 }
 
-void Context::PointSize(GLfloat size) {
+void Context::exec_PointSize(GLfloat size) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!(size > 0.0f)) {
@@ -586,7 +627,7 @@ void Context::PointSize(GLfloat size) {
   c.pointSize = size;
 }
 
-void Context::LineWidth(GLfloat width) {
+void Context::exec_LineWidth(GLfloat width) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!(width > 0.0f)) {
@@ -597,7 +638,7 @@ void Context::LineWidth(GLfloat width) {
   c.lineWidth = width;
 }
 
-void Context::Hint(GLenum target, GLenum mode) {
+void Context::exec_Hint(GLenum target, GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) {
@@ -620,7 +661,7 @@ void Context::Hint(GLenum target, GLenum mode) {
 
 // --- Errors and synchronisation ---
 
-GLenum Context::GetError() {
+GLenum Context::exec_GetError() {
   ContextImpl& c = *impl_;
   if (c.insideBeginEnd) {
     c.setError(GL_INVALID_OPERATION);
@@ -631,21 +672,21 @@ GLenum Context::GetError() {
   return e;
 }
 
-void Context::Flush() {
+void Context::exec_Flush() {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   c.flushVertices();
   if (c.onFlush) c.onFlush();
 }
 
-void Context::Finish() {
+void Context::exec_Finish() {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   c.flushVertices();
   if (c.onFlush) c.onFlush();
 }
 
-const GLubyte* Context::GetString(GLenum name) {
+const GLubyte* Context::exec_GetString(GLenum name) {
   ContextImpl& c = *impl_;
   if (c.insideBeginEnd) {
     c.setError(GL_INVALID_OPERATION);
@@ -684,7 +725,7 @@ std::string enumName(GLenum e) {
 
 namespace glff {
 
-void Context::PolygonMode(GLenum face, GLenum mode) {
+void Context::exec_PolygonMode(GLenum face, GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) {
@@ -726,7 +767,7 @@ bool isBlendEquation(GLenum e) {
 
 }  // namespace
 
-void Context::BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha) {
+void Context::exec_BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, GLenum dstAlpha) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!isBlendFactor(srcRGB) || !isBlendFactor(dstRGB) || !isBlendFactor(srcAlpha) || !isBlendFactor(dstAlpha))
@@ -740,9 +781,9 @@ void Context::BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, G
   o.dstAlpha = dstAlpha;
 }
 
-void Context::BlendFunc(GLenum sfactor, GLenum dfactor) { BlendFuncSeparate(sfactor, dfactor, sfactor, dfactor); }
+void Context::exec_BlendFunc(GLenum sfactor, GLenum dfactor) { BlendFuncSeparate(sfactor, dfactor, sfactor, dfactor); }
 
-void Context::BlendEquation(GLenum mode) {
+void Context::exec_BlendEquation(GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!isBlendEquation(mode)) return c.setError(GL_INVALID_ENUM);
@@ -751,13 +792,13 @@ void Context::BlendEquation(GLenum mode) {
   c.colorOps.equationRGB = c.colorOps.equationAlpha = mode;
 }
 
-void Context::BlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
+void Context::exec_BlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   setState(c, c.colorOps.blendColor, Vec4{r, g, b, a});
 }
 
-void Context::AlphaFunc(GLenum func, GLclampf ref) {
+void Context::exec_AlphaFunc(GLenum func, GLclampf ref) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (func < GL_NEVER || func > GL_ALWAYS) return c.setError(GL_INVALID_ENUM);
@@ -766,7 +807,7 @@ void Context::AlphaFunc(GLenum func, GLclampf ref) {
   c.colorOps.alphaRef = std::clamp(ref, 0.0f, 1.0f);  // glAlphaFunc clamps the reference (alpha.c)
 }
 
-void Context::ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
+void Context::exec_ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   setState(c, c.colorOps.colorMask, std::array<bool, 4>{r != 0, g != 0, b != 0, a != 0});

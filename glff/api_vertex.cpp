@@ -31,22 +31,34 @@ void noteAttrib(ContextImpl& c, unsigned bit) {
 }
 
 void setColor(ContextImpl& c, float r, float g, float b, float a) {
+  const float v[4] = {r, g, b, a};
+  if (!listCompileAttrib(c, kListColor, v, [=](Context& x) { x.Color4f(r, g, b, a); })) return;
   noteAttrib(c, kAttrColor);
   c.current.color = {r, g, b, a};
   if (c.lighting.colorMaterialEnabled) c.updateColorMaterial();
 }
 
 void setNormal(ContextImpl& c, float x, float y, float z) {
+  const float v[3] = {x, y, z};
+  if (!listCompileAttrib(c, kListNormal, v, [=](Context& q) { q.Normal3f(x, y, z); })) return;
   noteAttrib(c, kAttrNormal);
   c.current.normal = {x, y, z};
 }
 
 void setSecondary(ContextImpl& c, float r, float g, float b) {
+  const float v[3] = {r, g, b};
+  if (!listCompileAttrib(c, kListSecondary, v, [=](Context& x) { x.SecondaryColor3f(r, g, b); })) return;
   noteAttrib(c, kAttrSecondary);
   c.current.secondaryColor = {r, g, b, 1.0f};
 }
 
 void vertex(ContextImpl& c, float x, float y, float z, float w) {
+  if (listRecording(c)) {
+    const float pos[4] = {x, y, z, w};
+    if (listInsideBeginEnd(c)) listVertex(c, pos);
+    else listRecord(c, [=](Context& q) { q.Vertex4f(x, y, z, w); });  // replayed inside an outer glBegin
+    if (!listExecuteToo(c)) return;
+  }
   // Outside glBegin/glEnd a vertex only sets the current position (Mesa records no error).
   if (!c.insideBeginEnd) return;
   const float pos[4] = {x, y, z, w};
@@ -100,8 +112,9 @@ void endDraw(ContextImpl& c) {
   c.flushVertices();
 }
 
-void Context::Begin(GLenum mode) {
+void Context::exec_Begin(GLenum mode) {
   ContextImpl& c = *impl_;
+  if (listRecording(c) && !listBegin(c, mode, /*noCurrentUpdate=*/false)) return;
   if (c.insideBeginEnd) {
     c.setError(GL_INVALID_OPERATION);
     return;
@@ -117,8 +130,9 @@ void Context::Begin(GLenum mode) {
   b.prims.push_back(Primitive{mode, b.size(), 0, false});
 }
 
-void Context::End() {
+void Context::exec_End() {
   ContextImpl& c = *impl_;
+  if (listRecording(c) && !listEnd(c)) return;
   if (!c.insideBeginEnd) {
     c.setError(GL_INVALID_OPERATION);
     return;
@@ -128,124 +142,127 @@ void Context::End() {
 }
 
 // --- glVertex ---
-void Context::Vertex2d(GLdouble x, GLdouble y) { vertex(*impl_, (float)x, (float)y, 0, 1); }
-void Context::Vertex2f(GLfloat x, GLfloat y) { vertex(*impl_, x, y, 0, 1); }
-void Context::Vertex2i(GLint x, GLint y) { vertex(*impl_, (float)x, (float)y, 0, 1); }
-void Context::Vertex2s(GLshort x, GLshort y) { vertex(*impl_, x, y, 0, 1); }
-void Context::Vertex3d(GLdouble x, GLdouble y, GLdouble z) { vertex(*impl_, (float)x, (float)y, (float)z, 1); }
-void Context::Vertex3f(GLfloat x, GLfloat y, GLfloat z) { vertex(*impl_, x, y, z, 1); }
-void Context::Vertex3i(GLint x, GLint y, GLint z) { vertex(*impl_, (float)x, (float)y, (float)z, 1); }
-void Context::Vertex3s(GLshort x, GLshort y, GLshort z) { vertex(*impl_, x, y, z, 1); }
-void Context::Vertex4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w) {
+void Context::exec_Vertex2d(GLdouble x, GLdouble y) { vertex(*impl_, (float)x, (float)y, 0, 1); }
+void Context::exec_Vertex2f(GLfloat x, GLfloat y) { vertex(*impl_, x, y, 0, 1); }
+void Context::exec_Vertex2i(GLint x, GLint y) { vertex(*impl_, (float)x, (float)y, 0, 1); }
+void Context::exec_Vertex2s(GLshort x, GLshort y) { vertex(*impl_, x, y, 0, 1); }
+void Context::exec_Vertex3d(GLdouble x, GLdouble y, GLdouble z) { vertex(*impl_, (float)x, (float)y, (float)z, 1); }
+void Context::exec_Vertex3f(GLfloat x, GLfloat y, GLfloat z) { vertex(*impl_, x, y, z, 1); }
+void Context::exec_Vertex3i(GLint x, GLint y, GLint z) { vertex(*impl_, (float)x, (float)y, (float)z, 1); }
+void Context::exec_Vertex3s(GLshort x, GLshort y, GLshort z) { vertex(*impl_, x, y, z, 1); }
+void Context::exec_Vertex4d(GLdouble x, GLdouble y, GLdouble z, GLdouble w) {
   vertex(*impl_, (float)x, (float)y, (float)z, (float)w);
 }
-void Context::Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) { vertex(*impl_, x, y, z, w); }
-void Context::Vertex4i(GLint x, GLint y, GLint z, GLint w) { vertex(*impl_, (float)x, (float)y, (float)z, (float)w); }
-void Context::Vertex4s(GLshort x, GLshort y, GLshort z, GLshort w) { vertex(*impl_, x, y, z, w); }
-void Context::Vertex2dv(const GLdouble* v) { if (v) Vertex2d(v[0], v[1]); }
-void Context::Vertex2fv(const GLfloat* v) { if (v) Vertex2f(v[0], v[1]); }
-void Context::Vertex2iv(const GLint* v) { if (v) Vertex2i(v[0], v[1]); }
-void Context::Vertex2sv(const GLshort* v) { if (v) Vertex2s(v[0], v[1]); }
-void Context::Vertex3dv(const GLdouble* v) { if (v) Vertex3d(v[0], v[1], v[2]); }
-void Context::Vertex3fv(const GLfloat* v) { if (v) Vertex3f(v[0], v[1], v[2]); }
-void Context::Vertex3iv(const GLint* v) { if (v) Vertex3i(v[0], v[1], v[2]); }
-void Context::Vertex3sv(const GLshort* v) { if (v) Vertex3s(v[0], v[1], v[2]); }
-void Context::Vertex4dv(const GLdouble* v) { if (v) Vertex4d(v[0], v[1], v[2], v[3]); }
-void Context::Vertex4fv(const GLfloat* v) { if (v) Vertex4f(v[0], v[1], v[2], v[3]); }
-void Context::Vertex4iv(const GLint* v) { if (v) Vertex4i(v[0], v[1], v[2], v[3]); }
-void Context::Vertex4sv(const GLshort* v) { if (v) Vertex4s(v[0], v[1], v[2], v[3]); }
+void Context::exec_Vertex4f(GLfloat x, GLfloat y, GLfloat z, GLfloat w) { vertex(*impl_, x, y, z, w); }
+void Context::exec_Vertex4i(GLint x, GLint y, GLint z, GLint w) { vertex(*impl_, (float)x, (float)y, (float)z, (float)w); }
+void Context::exec_Vertex4s(GLshort x, GLshort y, GLshort z, GLshort w) { vertex(*impl_, x, y, z, w); }
+void Context::exec_Vertex2dv(const GLdouble* v) { if (v) Vertex2d(v[0], v[1]); }
+void Context::exec_Vertex2fv(const GLfloat* v) { if (v) Vertex2f(v[0], v[1]); }
+void Context::exec_Vertex2iv(const GLint* v) { if (v) Vertex2i(v[0], v[1]); }
+void Context::exec_Vertex2sv(const GLshort* v) { if (v) Vertex2s(v[0], v[1]); }
+void Context::exec_Vertex3dv(const GLdouble* v) { if (v) Vertex3d(v[0], v[1], v[2]); }
+void Context::exec_Vertex3fv(const GLfloat* v) { if (v) Vertex3f(v[0], v[1], v[2]); }
+void Context::exec_Vertex3iv(const GLint* v) { if (v) Vertex3i(v[0], v[1], v[2]); }
+void Context::exec_Vertex3sv(const GLshort* v) { if (v) Vertex3s(v[0], v[1], v[2]); }
+void Context::exec_Vertex4dv(const GLdouble* v) { if (v) Vertex4d(v[0], v[1], v[2], v[3]); }
+void Context::exec_Vertex4fv(const GLfloat* v) { if (v) Vertex4f(v[0], v[1], v[2], v[3]); }
+void Context::exec_Vertex4iv(const GLint* v) { if (v) Vertex4i(v[0], v[1], v[2], v[3]); }
+void Context::exec_Vertex4sv(const GLshort* v) { if (v) Vertex4s(v[0], v[1], v[2], v[3]); }
 
 // --- glNormal ---
-void Context::Normal3b(GLbyte x, GLbyte y, GLbyte z) { setNormal(*impl_, byteToFloat(x), byteToFloat(y), byteToFloat(z)); }
-void Context::Normal3d(GLdouble x, GLdouble y, GLdouble z) { setNormal(*impl_, (float)x, (float)y, (float)z); }
-void Context::Normal3f(GLfloat x, GLfloat y, GLfloat z) { setNormal(*impl_, x, y, z); }
-void Context::Normal3i(GLint x, GLint y, GLint z) { setNormal(*impl_, intToFloat(x), intToFloat(y), intToFloat(z)); }
-void Context::Normal3s(GLshort x, GLshort y, GLshort z) {
+void Context::exec_Normal3b(GLbyte x, GLbyte y, GLbyte z) { setNormal(*impl_, byteToFloat(x), byteToFloat(y), byteToFloat(z)); }
+void Context::exec_Normal3d(GLdouble x, GLdouble y, GLdouble z) { setNormal(*impl_, (float)x, (float)y, (float)z); }
+void Context::exec_Normal3f(GLfloat x, GLfloat y, GLfloat z) { setNormal(*impl_, x, y, z); }
+void Context::exec_Normal3i(GLint x, GLint y, GLint z) { setNormal(*impl_, intToFloat(x), intToFloat(y), intToFloat(z)); }
+void Context::exec_Normal3s(GLshort x, GLshort y, GLshort z) {
   setNormal(*impl_, shortToFloat(x), shortToFloat(y), shortToFloat(z));
 }
-void Context::Normal3bv(const GLbyte* v) { if (v) Normal3b(v[0], v[1], v[2]); }
-void Context::Normal3dv(const GLdouble* v) { if (v) Normal3d(v[0], v[1], v[2]); }
-void Context::Normal3fv(const GLfloat* v) { if (v) Normal3f(v[0], v[1], v[2]); }
-void Context::Normal3iv(const GLint* v) { if (v) Normal3i(v[0], v[1], v[2]); }
-void Context::Normal3sv(const GLshort* v) { if (v) Normal3s(v[0], v[1], v[2]); }
+void Context::exec_Normal3bv(const GLbyte* v) { if (v) Normal3b(v[0], v[1], v[2]); }
+void Context::exec_Normal3dv(const GLdouble* v) { if (v) Normal3d(v[0], v[1], v[2]); }
+void Context::exec_Normal3fv(const GLfloat* v) { if (v) Normal3f(v[0], v[1], v[2]); }
+void Context::exec_Normal3iv(const GLint* v) { if (v) Normal3i(v[0], v[1], v[2]); }
+void Context::exec_Normal3sv(const GLshort* v) { if (v) Normal3s(v[0], v[1], v[2]); }
 
 // --- glColor ---
-void Context::Color3b(GLbyte r, GLbyte g, GLbyte b) { setColor(*impl_, byteToFloat(r), byteToFloat(g), byteToFloat(b), 1); }
-void Context::Color3d(GLdouble r, GLdouble g, GLdouble b) { setColor(*impl_, (float)r, (float)g, (float)b, 1); }
-void Context::Color3f(GLfloat r, GLfloat g, GLfloat b) { setColor(*impl_, r, g, b, 1); }
-void Context::Color3i(GLint r, GLint g, GLint b) { setColor(*impl_, intToFloat(r), intToFloat(g), intToFloat(b), 1); }
-void Context::Color3s(GLshort r, GLshort g, GLshort b) {
+void Context::exec_Color3b(GLbyte r, GLbyte g, GLbyte b) { setColor(*impl_, byteToFloat(r), byteToFloat(g), byteToFloat(b), 1); }
+void Context::exec_Color3d(GLdouble r, GLdouble g, GLdouble b) { setColor(*impl_, (float)r, (float)g, (float)b, 1); }
+void Context::exec_Color3f(GLfloat r, GLfloat g, GLfloat b) { setColor(*impl_, r, g, b, 1); }
+void Context::exec_Color3i(GLint r, GLint g, GLint b) { setColor(*impl_, intToFloat(r), intToFloat(g), intToFloat(b), 1); }
+void Context::exec_Color3s(GLshort r, GLshort g, GLshort b) {
   setColor(*impl_, shortToFloat(r), shortToFloat(g), shortToFloat(b), 1);
 }
-void Context::Color3ub(GLubyte r, GLubyte g, GLubyte b) {
+void Context::exec_Color3ub(GLubyte r, GLubyte g, GLubyte b) {
   setColor(*impl_, ubyteToFloat(r), ubyteToFloat(g), ubyteToFloat(b), 1);
 }
-void Context::Color3ui(GLuint r, GLuint g, GLuint b) {
+void Context::exec_Color3ui(GLuint r, GLuint g, GLuint b) {
   setColor(*impl_, uintToFloat(r), uintToFloat(g), uintToFloat(b), 1);
 }
-void Context::Color3us(GLushort r, GLushort g, GLushort b) {
+void Context::exec_Color3us(GLushort r, GLushort g, GLushort b) {
   setColor(*impl_, ushortToFloat(r), ushortToFloat(g), ushortToFloat(b), 1);
 }
-void Context::Color4b(GLbyte r, GLbyte g, GLbyte b, GLbyte a) {
+void Context::exec_Color4b(GLbyte r, GLbyte g, GLbyte b, GLbyte a) {
   setColor(*impl_, byteToFloat(r), byteToFloat(g), byteToFloat(b), byteToFloat(a));
 }
-void Context::Color4d(GLdouble r, GLdouble g, GLdouble b, GLdouble a) {
+void Context::exec_Color4d(GLdouble r, GLdouble g, GLdouble b, GLdouble a) {
   setColor(*impl_, (float)r, (float)g, (float)b, (float)a);
 }
-void Context::Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { setColor(*impl_, r, g, b, a); }
-void Context::Color4i(GLint r, GLint g, GLint b, GLint a) {
+void Context::exec_Color4f(GLfloat r, GLfloat g, GLfloat b, GLfloat a) { setColor(*impl_, r, g, b, a); }
+void Context::exec_Color4i(GLint r, GLint g, GLint b, GLint a) {
   setColor(*impl_, intToFloat(r), intToFloat(g), intToFloat(b), intToFloat(a));
 }
-void Context::Color4s(GLshort r, GLshort g, GLshort b, GLshort a) {
+void Context::exec_Color4s(GLshort r, GLshort g, GLshort b, GLshort a) {
   setColor(*impl_, shortToFloat(r), shortToFloat(g), shortToFloat(b), shortToFloat(a));
 }
-void Context::Color4ub(GLubyte r, GLubyte g, GLubyte b, GLubyte a) {
+void Context::exec_Color4ub(GLubyte r, GLubyte g, GLubyte b, GLubyte a) {
   setColor(*impl_, ubyteToFloat(r), ubyteToFloat(g), ubyteToFloat(b), ubyteToFloat(a));
 }
-void Context::Color4ui(GLuint r, GLuint g, GLuint b, GLuint a) {
+void Context::exec_Color4ui(GLuint r, GLuint g, GLuint b, GLuint a) {
   setColor(*impl_, uintToFloat(r), uintToFloat(g), uintToFloat(b), uintToFloat(a));
 }
-void Context::Color4us(GLushort r, GLushort g, GLushort b, GLushort a) {
+void Context::exec_Color4us(GLushort r, GLushort g, GLushort b, GLushort a) {
   setColor(*impl_, ushortToFloat(r), ushortToFloat(g), ushortToFloat(b), ushortToFloat(a));
 }
-void Context::Color3bv(const GLbyte* v) { if (v) Color3b(v[0], v[1], v[2]); }
-void Context::Color3dv(const GLdouble* v) { if (v) Color3d(v[0], v[1], v[2]); }
-void Context::Color3fv(const GLfloat* v) { if (v) Color3f(v[0], v[1], v[2]); }
-void Context::Color3iv(const GLint* v) { if (v) Color3i(v[0], v[1], v[2]); }
-void Context::Color3sv(const GLshort* v) { if (v) Color3s(v[0], v[1], v[2]); }
-void Context::Color3ubv(const GLubyte* v) { if (v) Color3ub(v[0], v[1], v[2]); }
-void Context::Color3uiv(const GLuint* v) { if (v) Color3ui(v[0], v[1], v[2]); }
-void Context::Color3usv(const GLushort* v) { if (v) Color3us(v[0], v[1], v[2]); }
-void Context::Color4bv(const GLbyte* v) { if (v) Color4b(v[0], v[1], v[2], v[3]); }
-void Context::Color4dv(const GLdouble* v) { if (v) Color4d(v[0], v[1], v[2], v[3]); }
-void Context::Color4fv(const GLfloat* v) { if (v) Color4f(v[0], v[1], v[2], v[3]); }
-void Context::Color4iv(const GLint* v) { if (v) Color4i(v[0], v[1], v[2], v[3]); }
-void Context::Color4sv(const GLshort* v) { if (v) Color4s(v[0], v[1], v[2], v[3]); }
-void Context::Color4ubv(const GLubyte* v) { if (v) Color4ub(v[0], v[1], v[2], v[3]); }
-void Context::Color4uiv(const GLuint* v) { if (v) Color4ui(v[0], v[1], v[2], v[3]); }
-void Context::Color4usv(const GLushort* v) { if (v) Color4us(v[0], v[1], v[2], v[3]); }
+void Context::exec_Color3bv(const GLbyte* v) { if (v) Color3b(v[0], v[1], v[2]); }
+void Context::exec_Color3dv(const GLdouble* v) { if (v) Color3d(v[0], v[1], v[2]); }
+void Context::exec_Color3fv(const GLfloat* v) { if (v) Color3f(v[0], v[1], v[2]); }
+void Context::exec_Color3iv(const GLint* v) { if (v) Color3i(v[0], v[1], v[2]); }
+void Context::exec_Color3sv(const GLshort* v) { if (v) Color3s(v[0], v[1], v[2]); }
+void Context::exec_Color3ubv(const GLubyte* v) { if (v) Color3ub(v[0], v[1], v[2]); }
+void Context::exec_Color3uiv(const GLuint* v) { if (v) Color3ui(v[0], v[1], v[2]); }
+void Context::exec_Color3usv(const GLushort* v) { if (v) Color3us(v[0], v[1], v[2]); }
+void Context::exec_Color4bv(const GLbyte* v) { if (v) Color4b(v[0], v[1], v[2], v[3]); }
+void Context::exec_Color4dv(const GLdouble* v) { if (v) Color4d(v[0], v[1], v[2], v[3]); }
+void Context::exec_Color4fv(const GLfloat* v) { if (v) Color4f(v[0], v[1], v[2], v[3]); }
+void Context::exec_Color4iv(const GLint* v) { if (v) Color4i(v[0], v[1], v[2], v[3]); }
+void Context::exec_Color4sv(const GLshort* v) { if (v) Color4s(v[0], v[1], v[2], v[3]); }
+void Context::exec_Color4ubv(const GLubyte* v) { if (v) Color4ub(v[0], v[1], v[2], v[3]); }
+void Context::exec_Color4uiv(const GLuint* v) { if (v) Color4ui(v[0], v[1], v[2], v[3]); }
+void Context::exec_Color4usv(const GLushort* v) { if (v) Color4us(v[0], v[1], v[2], v[3]); }
 
 // --- glSecondaryColor (GL 1.4), the float forms ---
-void Context::SecondaryColor3f(GLfloat r, GLfloat g, GLfloat b) { setSecondary(*impl_, r, g, b); }
-void Context::SecondaryColor3fv(const GLfloat* v) { if (v) SecondaryColor3f(v[0], v[1], v[2]); }
-void Context::SecondaryColor3d(GLdouble r, GLdouble g, GLdouble b) { setSecondary(*impl_, (float)r, (float)g, (float)b); }
-void Context::SecondaryColor3dv(const GLdouble* v) { if (v) SecondaryColor3d(v[0], v[1], v[2]); }
-void Context::SecondaryColor3ub(GLubyte r, GLubyte g, GLubyte b) {
+void Context::exec_SecondaryColor3f(GLfloat r, GLfloat g, GLfloat b) { setSecondary(*impl_, r, g, b); }
+void Context::exec_SecondaryColor3fv(const GLfloat* v) { if (v) SecondaryColor3f(v[0], v[1], v[2]); }
+void Context::exec_SecondaryColor3d(GLdouble r, GLdouble g, GLdouble b) { setSecondary(*impl_, (float)r, (float)g, (float)b); }
+void Context::exec_SecondaryColor3dv(const GLdouble* v) { if (v) SecondaryColor3d(v[0], v[1], v[2]); }
+void Context::exec_SecondaryColor3ub(GLubyte r, GLubyte g, GLubyte b) {
   setSecondary(*impl_, ubyteToFloat(r), ubyteToFloat(g), ubyteToFloat(b));
 }
-void Context::SecondaryColor3ubv(const GLubyte* v) { if (v) SecondaryColor3ub(v[0], v[1], v[2]); }
+void Context::exec_SecondaryColor3ubv(const GLubyte* v) { if (v) SecondaryColor3ub(v[0], v[1], v[2]); }
 
 // --- glEdgeFlag ---
-void Context::EdgeFlag(GLboolean flag) {
+void Context::exec_EdgeFlag(GLboolean flag) {
+  const float v = flag ? 1.0f : 0.0f;
+  if (!listCompileAttrib(*impl_, kListEdge, &v, [=](Context& x) { x.EdgeFlag(flag); })) return;
   noteAttrib(*impl_, kAttrEdge);
   impl_->current.edgeFlag = flag != GL_FALSE;
 }
-void Context::EdgeFlagv(const GLboolean* flag) { if (flag) EdgeFlag(*flag); }
+void Context::exec_EdgeFlagv(const GLboolean* flag) { if (flag) EdgeFlag(*flag); }
 
 // --- glRect: Mesa draws it as one GL_QUADS (main/draw.c _mesa_Rectf) ---
-void Context::Rectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) {
+void Context::exec_Rectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) {
   ContextImpl& c = *impl_;
-  if (c.insideBeginEnd) {
+  // Compiled, a rectangle is a GL_QUADS block of the list's vertex node (save_Rectf).
+  if (c.insideBeginEnd && !listRecording(c)) {
     c.setError(GL_INVALID_OPERATION);
     return;
   }
@@ -256,12 +273,12 @@ void Context::Rectf(GLfloat x1, GLfloat y1, GLfloat x2, GLfloat y2) {
   Vertex2f(x1, y2);
   End();
 }
-void Context::Rectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2) { Rectf((float)x1, (float)y1, (float)x2, (float)y2); }
-void Context::Recti(GLint x1, GLint y1, GLint x2, GLint y2) { Rectf((float)x1, (float)y1, (float)x2, (float)y2); }
-void Context::Rects(GLshort x1, GLshort y1, GLshort x2, GLshort y2) { Rectf(x1, y1, x2, y2); }
-void Context::Rectfv(const GLfloat* a, const GLfloat* b) { if (a && b) Rectf(a[0], a[1], b[0], b[1]); }
-void Context::Rectdv(const GLdouble* a, const GLdouble* b) { if (a && b) Rectd(a[0], a[1], b[0], b[1]); }
-void Context::Rectiv(const GLint* a, const GLint* b) { if (a && b) Recti(a[0], a[1], b[0], b[1]); }
-void Context::Rectsv(const GLshort* a, const GLshort* b) { if (a && b) Rects(a[0], a[1], b[0], b[1]); }
+void Context::exec_Rectd(GLdouble x1, GLdouble y1, GLdouble x2, GLdouble y2) { Rectf((float)x1, (float)y1, (float)x2, (float)y2); }
+void Context::exec_Recti(GLint x1, GLint y1, GLint x2, GLint y2) { Rectf((float)x1, (float)y1, (float)x2, (float)y2); }
+void Context::exec_Rects(GLshort x1, GLshort y1, GLshort x2, GLshort y2) { Rectf(x1, y1, x2, y2); }
+void Context::exec_Rectfv(const GLfloat* a, const GLfloat* b) { if (a && b) Rectf(a[0], a[1], b[0], b[1]); }
+void Context::exec_Rectdv(const GLdouble* a, const GLdouble* b) { if (a && b) Rectd(a[0], a[1], b[0], b[1]); }
+void Context::exec_Rectiv(const GLint* a, const GLint* b) { if (a && b) Recti(a[0], a[1], b[0], b[1]); }
+void Context::exec_Rectsv(const GLshort* a, const GLshort* b) { if (a && b) Rects(a[0], a[1], b[0], b[1]); }
 
 }  // namespace glff

@@ -29,6 +29,7 @@ struct AttribFrame {
   Viewport viewport;
   Scissor scissor;
   float pointSize, lineWidth;
+  GLuint listBase;
 };
 
 

@@ -12,6 +12,7 @@
 
 #include "client_arrays.h"
 #include "attrib.h"
+#include "display_list.h"
 #include "framebuffer.h"
 #include "state.h"
 
@@ -47,6 +48,7 @@ struct ContextImpl {
   // does not flush first (api_attrib.cpp).
   bool materialPending = false;
   ClientArrays arrays;  // vertex arrays, pixel store, client attribute stack (client_arrays.h)
+  ListState lists;      // display lists and the one being compiled (display_list.h)
 
   GLenum matrixMode = GL_MODELVIEW;
   MatrixStack modelview, projection, texture;

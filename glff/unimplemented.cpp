@@ -20,7 +20,7 @@ T nothing() {
 }  // namespace
 
 #define GLFF_ENTRY(ret, name, params, args)     \
-  __attribute__((weak)) ret Context::name params { \
+  __attribute__((weak)) ret Context::exec_##name params { \
     warnUnimplemented("gl" #name);               \
     impl_->setError(GL_INVALID_OPERATION);       \
     return nothing<ret>();                       \

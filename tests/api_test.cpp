@@ -117,9 +117,9 @@ TEST(Api, ViewportAndClearErrors) {
 
 TEST(Api, UnimplementedEntryPointsRecordInvalidOperation) {
   Context gl;
-  gl.Fogf(GL_FOG_DENSITY, 0.5f);
+  gl.Accum(GL_ACCUM, 0.5f);
   EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
-  EXPECT_EQ(gl.GenLists(1), 0u);
+  EXPECT_EQ(gl.IsTexture(1), GL_FALSE);
   EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
 }
 

@@ -64,6 +64,14 @@ class Context {
 #undef GLFF_ENTRY
 
  private:
+  // The calls themselves, run now. Each public method above is a thin dispatcher
+  // (glff/api_dispatch.cpp): while glNewList is compiling a display list it records the call
+  // instead of, or as well as, running it (glff/display_list.cpp).
+#define GLFF_ENTRY(ret, name, params, args) ret exec_##name params;
+#include <glff/gl_entry_points.def>
+#undef GLFF_ENTRY
+  friend struct ListCompiler;
+
   std::unique_ptr<ContextImpl> impl_;
 };
 

@@ -1,0 +1,646 @@
+// Display lists: compiling (glNewList ... glEndList) and replaying (glCallList, glCallLists), with
+// Mesa 22.3's rules (main/dlist.c for commands, vbo/vbo_save_api.c and vbo_save_draw.c for
+// vertices). See display_list.h for the shape of a list.
+#include "display_list.h"
+
+#include <algorithm>
+#include <array>
+#include <cstring>
+
+#include "context_impl.h"
+
+namespace glff {
+
+namespace {
+
+// MAX_LIST_NESTING (main/config.h): deeper glCallList calls are ignored.
+constexpr int kMaxListNesting = 64;
+
+// A GL error found while compiling is stored in the list and raised when it runs
+// (_mesa_compile_error); with GL_COMPILE_AND_EXECUTE the executed call raises it now as well.
+void compileError(ContextImpl& c, GLenum error) {
+  c.lists.building->commands.push_back([error](Context& x) { x.impl().setError(error); });
+  if (c.lists.executeToo()) c.setError(error);
+}
+
+// Mesa's material attribute order: ambient, diffuse, specular, emission, shininess, front then back.
+GLenum materialFace(int i) { return (i & 1) ? GL_BACK : GL_FRONT; }
+GLenum materialPname(int i) {
+  constexpr GLenum kPnames[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS};
+  return kPnames[i / 2];
+}
+
+// u_prim_vertex_count's minimum vertex count per mode.
+uint32_t minVertices(GLenum mode) {
+  switch (mode) {
+    case GL_POINTS: return 1;
+    case GL_LINES: case GL_LINE_LOOP: case GL_LINE_STRIP: return 2;
+    case GL_QUADS: case GL_QUAD_STRIP: return 4;
+    default: return 3;
+  }
+}
+
+// vbo_try_prim_conversion: a 2-vertex line strip is a line, a 3-vertex strip or fan a triangle.
+void tryPrimConversion(ListPrim& p) {
+  if (p.mode == GL_LINE_STRIP && p.count == 2) p.mode = GL_LINES;
+  else if ((p.mode == GL_TRIANGLE_STRIP || p.mode == GL_TRIANGLE_FAN) && p.count == 3) p.mode = GL_TRIANGLES;
+}
+
+// vbo_merge_draws with in_dlist: consecutive independent primitives of one mode whose first
+// block is complete.
+bool mergeDraws(ListPrim& p0, const ListPrim& p1) {
+  if (p0.mode != p1.mode || p0.start + p0.count != p1.start) return false;
+  switch (p0.mode) {
+    case GL_POINTS: break;
+    case GL_LINES: if (p0.count % 2) return false; break;
+    case GL_TRIANGLES: if (p0.count % 3) return false; break;
+    case GL_QUADS: if (p0.count % 4) return false; break;
+    default: return false;
+  }
+  p0.count += p1.count;
+  p0.end = p1.end;
+  return true;
+}
+
+// compile_vertex_list: the line-loop conversion, merge_prims, then the index stream, in which
+// consecutive primitives of one mode (except loops, fans, quad strips and polygons) share a draw:
+// triangle strips joined by degenerate triangles, line strips turned into lines next to other
+// lines, and a primitive with too few vertices padded with its last one.
+void compileNode(VertexNode& n) {
+  if (n.vertices.empty()) return;  // glBegin/glEnd without vertices draws nothing
+  n.lastVertex = static_cast<uint32_t>(n.vertices.size() - 1);
+  std::vector<ListPrim> prims = n.prims;
+  ListPrim& last = prims.back();
+  if (last.mode == GL_LINE_LOOP) {  // convert_line_loop_to_strip
+    if (last.end) {
+      n.vertices.push_back(n.vertices[last.start]);
+      ++last.count;
+    }
+    if (!last.begin) {
+      ++last.start;
+      --last.count;
+    }
+    last.mode = GL_LINE_STRIP;
+  }
+  size_t kept = 0;  // merge_prims
+  for (size_t i = 1; i < prims.size(); ++i) {
+    tryPrimConversion(prims[i]);
+    if (!mergeDraws(prims[kept], prims[i])) prims[++kept] = prims[i];
+  }
+  prims.resize(kept + 1);
+  n.prims = prims;  // the loopback replay uses these
+
+  n.indices.clear();
+  n.draws.clear();
+  std::vector<uint32_t>& idx = n.indices;
+  for (size_t i = 0; i < prims.size(); ++i) {
+    const ListPrim& p = prims[i];
+    if (p.count == 0) continue;
+    GLenum mode = p.mode == GL_LINE_STRIP ? GL_LINES : p.mode;
+    const bool merge = !n.draws.empty() && mode == n.draws.back().mode && mode != GL_LINE_LOOP &&
+                       mode != GL_TRIANGLE_FAN && mode != GL_QUAD_STRIP && mode != GL_POLYGON;
+    if (merge && mode == GL_TRIANGLE_STRIP) {
+      const uint32_t triCount = n.draws.back().count - 2;
+      idx.push_back(idx.back());
+      idx.push_back(p.start);
+      n.draws.back().count += 2;
+      if (triCount % 2) {  // keep the winding of what follows
+        idx.push_back(p.start);
+        ++n.draws.back().count;
+      }
+    }
+    const size_t first = idx.size();
+    const bool toLines = p.mode == GL_LINE_STRIP &&
+                         (merge || (i + 1 < prims.size() &&
+                                    (prims[i + 1].mode == GL_LINE_STRIP || prims[i + 1].mode == GL_LINES)));
+    if (toLines) {
+      for (uint32_t j = 0; j < p.count; ++j) {
+        idx.push_back(p.start + j);
+        if (j && j != p.count - 1) idx.push_back(p.start + j);
+      }
+    } else {
+      mode = p.mode;
+      for (uint32_t j = 0; j < p.count; ++j) idx.push_back(p.start + j);
+    }
+    for (uint32_t j = p.count; j < minVertices(mode); ++j) idx.push_back(p.start + p.count - 1);
+    const uint32_t added = static_cast<uint32_t>(idx.size() - first);
+    if (merge) n.draws.back().count += added;
+    else n.draws.push_back(Primitive{mode, static_cast<uint32_t>(first), added, /*indexed=*/true});
+    n.draws.back().mode = mode;
+  }
+}
+
+}  // namespace
+
+// The parts of display lists that run Context's own calls (a friend of Context).
+struct ListCompiler {
+  // SAVE_FLUSH_VERTICES: a state call ends the open vertex node (not inside glBegin/glEnd).
+  static void closeNode(ContextImpl& c) {
+    ListState& L = c.lists;
+    if (L.savePrim == ListState::SavePrim::Inside || !L.node) return;
+    std::shared_ptr<VertexNode> node = std::move(L.node);
+    L.node.reset();
+    store(c, std::move(node));
+  }
+
+  // compile_vertex_list, and copy_to_current: the compiler's view of the current values.
+  static void store(ContextImpl& c, std::shared_ptr<VertexNode> node) {
+    ListState& L = c.lists;
+    copyAttribs(L.seen, L.vtx, node->format);
+    if (node->prims.empty()) return;
+    compileNode(*node);
+    // Per-vertex materials are replayed in immediate mode for now (docs/known-differences.md).
+    if (node->format >= kListMaterial0) node->loopback = true;
+    L.building->nodes.push_back(node);
+    L.building->commands.push_back([node](Context& x) { playNode(x, *node); });
+  }
+
+  // upgrade_vertex and wrap_buffers: an attribute first given inside a primitive, after the node
+  // already has vertices, ends the node there; the primitive goes on in a new node, starting with
+  // the vertices it still needs (vbo_copy_vertices), which take the attribute's value from before.
+  static void wrap(ContextImpl& c, unsigned bit) {
+    ListState& L = c.lists;
+    std::shared_ptr<VertexNode> old = std::move(L.node);
+    ListPrim& p = old->prims.back();
+    p.count = static_cast<uint32_t>(old->vertices.size()) - p.start;
+    const uint32_t count = p.count;
+    std::vector<ListVertex> copied;
+    auto tail = [&](uint32_t n) {
+      for (uint32_t i = count - n; i < count; ++i) copied.push_back(old->vertices[p.start + i]);
+    };
+    switch (p.mode) {
+      case GL_POINTS: break;
+      case GL_LINES: tail(count % 2); break;
+      case GL_TRIANGLES: tail(count % 3); break;
+      case GL_QUADS: tail(count % 4); break;
+      case GL_LINE_STRIP: tail(std::min(1u, count)); break;
+      case GL_LINE_LOOP: case GL_TRIANGLE_FAN: case GL_POLYGON:
+        if (count >= 1) copied.push_back(old->vertices[p.start]);
+        if (count >= 2) copied.push_back(old->vertices[p.start + count - 1]);
+        break;
+      case GL_TRIANGLE_STRIP: case GL_QUAD_STRIP:
+        tail(count <= 1 ? count : 2 + count % 2);
+        if (p.mode == GL_TRIANGLE_STRIP) p.count -= count % 2;  // an even number of triangles
+        break;
+    }
+    auto next = std::make_shared<VertexNode>();
+    next->format = old->format | bit;
+    next->noCurrentUpdate = old->noCurrentUpdate;
+    next->wrapCount = static_cast<uint32_t>(copied.size());
+    next->prims.push_back(ListPrim{p.mode, 0, 0, false, false});
+    store(c, std::move(old));
+    if (!copied.empty() && !(L.known & bit)) L.useLoopback = true;  // dangling_attr_ref
+    for (ListVertex& v : copied) {
+      copyAttribs(v, L.seen, bit);
+      next->vertices.push_back(v);
+    }
+    L.node = std::move(next);
+  }
+
+  static void copyAttribs(ListVertex& to, const ListVertex& from, unsigned bits) {
+    if (bits & kListNormal) std::copy(from.normal, from.normal + 3, to.normal);
+    if (bits & kListColor) std::copy(from.color, from.color + 4, to.color);
+    if (bits & kListSecondary) std::copy(from.secondary, from.secondary + 3, to.secondary);
+    if (bits & kListEdge) to.edge = from.edge;
+    for (int i = 0; i < kListMaterials; ++i)
+      if (bits & (kListMaterial0 << i)) std::copy(from.material[i], from.material[i] + 4, to.material[i]);
+  }
+
+  static void record(ContextImpl& c, ListCommand command) {
+    closeNode(c);
+    c.lists.building->commands.push_back(std::move(command));
+  }
+
+  // vbo_save_playback_vertex_list: one indexed multi-draw over the node's vertices, the attributes
+  // it does not store taken from the current state; then its last vertex's become current.
+  static void playNode(Context& x, const VertexNode& n) {
+    ContextImpl& c = x.impl();
+    c.flushVertices();  // FLUSH_FOR_DRAW
+    if (c.insideBeginEnd && n.prims.front().begin) {
+      c.setError(GL_INVALID_OPERATION);  // "draw operation inside glBegin/End"
+      return;
+    }
+    if (n.loopback || c.insideBeginEnd) {
+      loopback(x, n);
+      return;
+    }
+    VertexBatch& b = c.batch;
+    const Current& cur = c.current;
+    for (uint32_t i : n.indices) {
+      const ListVertex& v = n.vertices[i];
+      const float* nrm = (n.format & kListNormal) ? v.normal : cur.normal.data();
+      const float* col = (n.format & kListColor) ? v.color : cur.color.data();
+      const float* sec = (n.format & kListSecondary) ? v.secondary : cur.secondaryColor.data();
+      b.x.push_back(v.pos[0]);
+      b.y.push_back(v.pos[1]);
+      b.z.push_back(v.pos[2]);
+      b.w.push_back(v.pos[3]);
+      b.nx.push_back(nrm[0]);
+      b.ny.push_back(nrm[1]);
+      b.nz.push_back(nrm[2]);
+      b.r.push_back(col[0]);
+      b.g.push_back(col[1]);
+      b.b.push_back(col[2]);
+      b.a.push_back(col[3]);
+      b.sr.push_back(sec[0]);
+      b.sg.push_back(sec[1]);
+      b.sb.push_back(sec[2]);
+      b.edge.push_back(((n.format & kListEdge) ? v.edge : cur.edgeFlag) ? 1 : 0);
+    }
+    b.prims = n.draws;
+    c.flushVertices();
+    if (!n.noCurrentUpdate) copyToCurrent(c, n);
+  }
+
+  // playback_copy_to_current: the node's last stored vertex (before the line-loop copy).
+  static void copyToCurrent(ContextImpl& c, const VertexNode& n) {
+    if (n.vertices.empty()) return;
+    const ListVertex& v = n.vertices[n.lastVertex];
+    bool colorChanged = false;
+    if (n.format & kListNormal) std::copy(v.normal, v.normal + 3, c.current.normal.begin());
+    if (n.format & kListColor) {
+      colorChanged = std::memcmp(v.color, c.current.color.data(), sizeof v.color) != 0;
+      std::copy(v.color, v.color + 4, c.current.color.begin());
+    }
+    if (n.format & kListSecondary) std::copy(v.secondary, v.secondary + 3, c.current.secondaryColor.begin());
+    if (n.format & kListEdge) c.current.edgeFlag = v.edge;
+    if (colorChanged && c.lighting.colorMaterialEnabled) c.updateColorMaterial();
+  }
+
+  // _vbo_loopback_vertex_list: the node as immediate-mode calls.
+  static void loopback(Context& x, const VertexNode& n) {
+    for (const ListPrim& p : n.prims) {
+      if (p.begin) x.Begin(p.mode);
+      // A continued primitive starts with vertices the immediate-mode replay has already sent.
+      for (uint32_t j = p.start + (p.begin ? 0 : std::min(n.wrapCount, p.count)); j < p.start + p.count; ++j) {
+        const ListVertex& v = n.vertices[j];
+        for (int i = 0; i < kListMaterials; ++i)
+          if (n.format & (kListMaterial0 << i)) x.Materialfv(materialFace(i), materialPname(i), v.material[i]);
+        if (n.format & kListNormal) x.Normal3fv(v.normal);
+        if (n.format & kListColor) x.Color4fv(v.color);
+        if (n.format & kListSecondary) x.SecondaryColor3fv(v.secondary);
+        if (n.format & kListEdge) x.EdgeFlag(v.edge ? GL_TRUE : GL_FALSE);
+        x.Vertex4fv(v.pos);
+      }
+      if (p.end) x.End();
+    }
+  }
+
+  static void execute(Context& x, GLuint name) {
+    ContextImpl& c = x.impl();
+    ListState& L = c.lists;
+    if (name == 0 || L.callDepth >= kMaxListNesting) return;
+    auto it = L.lists.find(name);
+    if (it == L.lists.end()) return;
+    const std::shared_ptr<const DisplayList> list = it->second;  // alive even if the list deletes itself
+    ListInternalScope guard(L);
+    ++L.callDepth;
+    for (const ListCommand& command : list->commands) command(x);
+    --L.callDepth;
+  }
+};
+
+void listCompileError(ContextImpl& c, GLenum error) { compileError(c, error); }
+
+bool listExecuteToo(const ContextImpl& c) { return c.lists.executeToo(); }
+
+bool listRecording(const ContextImpl& c) { return c.lists.compiling() && c.lists.internal == 0; }
+
+void listRecord(ContextImpl& c, ListCommand command) { ListCompiler::record(c, std::move(command)); }
+
+bool listBegin(ContextImpl& c, GLenum mode, bool noCurrentUpdate) {
+  ListState& L = c.lists;
+  if (mode > GL_POLYGON) {
+    compileError(c, GL_INVALID_ENUM);
+  } else if (L.savePrim == ListState::SavePrim::Inside) {
+    compileError(c, GL_INVALID_OPERATION);  // recursive glBegin
+  } else {
+    L.savePrim = ListState::SavePrim::Inside;
+    if (!L.node) L.node = std::make_shared<VertexNode>();
+    L.node->noCurrentUpdate = noCurrentUpdate;  // vbo_save_NotifyBegin: the last glBegin decides
+    L.node->prims.push_back(ListPrim{mode, static_cast<uint32_t>(L.node->vertices.size()), 0, true, false});
+  }
+  return L.executeToo();
+}
+
+bool listEnd(ContextImpl& c) {
+  ListState& L = c.lists;
+  if (L.savePrim != ListState::SavePrim::Inside) {
+    ListCompiler::record(c, [](Context& x) { x.End(); });  // replayed: an error unless inside glBegin
+  } else {
+    ListPrim& p = L.node->prims.back();
+    p.count = static_cast<uint32_t>(L.node->vertices.size()) - p.start;
+    p.end = true;
+    L.savePrim = ListState::SavePrim::Outside;
+  }
+  return L.executeToo();
+}
+
+bool listInsideBeginEnd(const ContextImpl& c) { return c.lists.savePrim == ListState::SavePrim::Inside; }
+
+void listAttrib(ContextImpl& c, unsigned bit, const float* v) {
+  ListState& L = c.lists;
+  const VertexNode& n = *L.node;
+  if (!(n.format & bit)) {
+    if (!n.vertices.empty()) ListCompiler::wrap(c, bit);
+    L.node->format |= bit;
+  }
+  ListVertex& x = L.vtx;
+  switch (bit) {
+    case kListNormal: std::copy(v, v + 3, x.normal); break;
+    case kListColor: std::copy(v, v + 4, x.color); break;
+    case kListSecondary: std::copy(v, v + 3, x.secondary); break;
+    case kListEdge: x.edge = v[0] != 0.0f; break;
+    default:
+      for (int i = 0; i < kListMaterials; ++i)
+        if (bit == (kListMaterial0 << i)) std::copy(v, v + 4, x.material[i]);
+  }
+}
+
+void listSeen(ContextImpl& c, unsigned bit, const float* v) {
+  ListState& L = c.lists;
+  L.known |= bit;
+  ListVertex from;
+  switch (bit) {
+    case kListColor: std::copy(v, v + 4, from.color); break;
+    case kListNormal: std::copy(v, v + 3, from.normal); break;
+    case kListSecondary: std::copy(v, v + 3, from.secondary); break;
+    case kListEdge: from.edge = v[0] != 0.0f; break;
+    default:
+      for (int i = 0; i < kListMaterials; ++i)
+        if (bit == (kListMaterial0 << i)) std::copy(v, v + 4, from.material[i]);
+  }
+  ListCompiler::copyAttribs(L.seen, from, bit);
+}
+
+void listVertex(ContextImpl& c, const float pos[4]) {
+  ListState& L = c.lists;
+  std::copy(pos, pos + 4, L.vtx.pos);
+  L.node->vertices.push_back(L.vtx);
+}
+
+bool listMaterial(ContextImpl& c, GLenum face, GLenum pname, const float* params) {
+  ListState& L = c.lists;
+  if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) {
+    compileError(c, GL_INVALID_ENUM);
+    return L.executeToo();
+  }
+  // Material attribute pairs (front, back) that pname sets, and how many values it reads.
+  int first = -1, second = -1, args = 4;
+  switch (pname) {
+    case GL_AMBIENT: first = 0; break;
+    case GL_DIFFUSE: first = 2; break;
+    case GL_SPECULAR: first = 4; break;
+    case GL_EMISSION: first = 6; break;
+    case GL_SHININESS: first = 8; args = 1; break;
+    case GL_AMBIENT_AND_DIFFUSE: first = 0; second = 2; break;
+    case GL_COLOR_INDEXES: first = 10; args = 3; break;
+    default:
+      compileError(c, GL_INVALID_ENUM);
+      return L.executeToo();
+  }
+  const bool front = face != GL_BACK, back = face != GL_FRONT;
+  if (listInsideBeginEnd(c)) {
+    // _save_Materialfv: per-vertex attributes; a bad shininess is a compile-time error.
+    if (pname == GL_SHININESS && (params[0] < 0.0f || params[0] > 128.0f)) {
+      compileError(c, GL_INVALID_VALUE);
+      return L.executeToo();
+    }
+    if (pname == GL_COLOR_INDEXES) return L.executeToo();  // no colour-index mode
+    const float v[4] = {params[0], args > 1 ? params[1] : 0.0f, args > 1 ? params[2] : 0.0f,
+                        args > 1 ? params[3] : 1.0f};
+    for (int attr : {first, second}) {
+      if (attr < 0) continue;
+      if (front) listAttrib(c, kListMaterial0 << attr, v);
+      if (back) listAttrib(c, kListMaterial0 << (attr + 1), v);
+    }
+    return L.executeToo();
+  }
+  // save_Materialfv: a value equal to the one compiled last for every attribute it sets is dropped.
+  unsigned bits = 0;
+  for (int attr : {first, second}) {
+    if (attr < 0) continue;
+    if (front) bits |= 1u << attr;
+    if (back) bits |= 1u << (attr + 1);
+  }
+  const float v4[4] = {params[0], args > 1 ? params[1] : 0.0f, args > 1 ? params[2] : 0.0f, args > 3 ? params[3] : 1.0f};
+  for (int i = 0; i < kListMaterials; ++i)
+    if (bits & (1u << i)) listSeen(c, kListMaterial0 << i, v4);
+  for (int i = 0; i < 12; ++i) {
+    if (!(bits & (1u << i))) continue;
+    if (L.materialSize[i] == args && std::equal(params, params + args, L.material[i])) {
+      bits &= ~(1u << i);
+    } else {
+      L.materialSize[i] = args;
+      std::copy(params, params + args, L.material[i]);
+    }
+  }
+  if (bits) {
+    std::array<float, 4> a{};
+    std::copy(params, params + args, a.begin());
+    ListCompiler::record(c, [=](Context& x) { x.Materialfv(face, pname, a.data()); });
+  }
+  return L.executeToo();
+}
+
+// --- The list entry points (dlist.c) ---
+
+namespace {
+
+void forgetCompiledState(ListState& L) {
+  // invalidate_saved_current_state: after glCallList the compiler knows nothing of the state.
+  std::fill(std::begin(L.materialSize), std::end(L.materialSize), 0);
+  L.known = 0;
+}
+
+// dlist_fallback: glCallList or glEndList inside a glBegin/glEnd being compiled cuts the primitive
+// open, and the list is then replayed in immediate mode.
+void cutOpenPrimitive(ContextImpl& c) {
+  ListState& L = c.lists;
+  if (L.savePrim != ListState::SavePrim::Inside) return;
+  ListPrim& p = L.node->prims.back();
+  p.count = static_cast<uint32_t>(L.node->vertices.size()) - p.start;
+  p.end = false;
+  L.node->loopback = true;
+  L.useLoopback = true;
+  L.savePrim = ListState::SavePrim::Outside;
+}
+
+}  // namespace
+
+void Context::exec_NewList(GLuint name, GLenum mode) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.flushVertices();
+  ListState& L = c.lists;
+  if (name == 0) return c.setError(GL_INVALID_VALUE);
+  if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) return c.setError(GL_INVALID_ENUM);
+  if (L.compiling()) return c.setError(GL_INVALID_OPERATION);
+  L.name = name;
+  L.mode = mode;
+  L.building = std::make_shared<DisplayList>();
+  L.savePrim = ListState::SavePrim::Outside;
+  L.node.reset();
+  L.vtx = ListVertex{};
+  L.useLoopback = false;
+  forgetCompiledState(L);
+}
+
+void Context::exec_EndList() {
+  ContextImpl& c = *impl_;
+  ListState& L = c.lists;
+  if (!L.compiling()) return c.setError(GL_INVALID_OPERATION);
+  if (L.executeToo() && L.savePrim == ListState::SavePrim::Inside) c.setError(GL_INVALID_OPERATION);
+  cutOpenPrimitive(c);
+  L.savePrim = ListState::SavePrim::Outside;
+  ListCompiler::closeNode(c);
+  c.flushVertices();
+  // replace_op_vertex_list_recursively: one node that needs immediate-mode replay makes them all.
+  if (L.useLoopback)
+    for (auto& node : L.building->nodes) node->loopback = true;
+  L.lists[L.name] = std::move(L.building);
+  L.maxKey = std::max(L.maxKey, L.name);
+  L.name = 0;
+  L.mode = 0;
+  L.building.reset();
+  L.node.reset();
+}
+
+void Context::exec_CallList(GLuint list) {
+  ContextImpl& c = *impl_;
+  ListState& L = c.lists;
+  if (listRecording(c)) {
+    cutOpenPrimitive(c);
+    ListCompiler::record(c, [list](Context& x) { x.CallList(list); });
+    forgetCompiledState(L);
+    L.savePrim = ListState::SavePrim::Unknown;
+    if (!L.executeToo()) return;
+  }
+  c.flushVertices();  // FLUSH_CURRENT
+  if (list == 0) return c.setError(GL_INVALID_VALUE);
+  ListCompiler::execute(*this, list);
+}
+
+namespace {
+
+int callListsTypeSize(GLenum type) {
+  switch (type) {
+    case GL_BYTE: case GL_UNSIGNED_BYTE: return 1;
+    case GL_SHORT: case GL_UNSIGNED_SHORT: case GL_2_BYTES: return 2;
+    case GL_3_BYTES: return 3;
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: case GL_4_BYTES: return 4;
+    default: return 0;
+  }
+}
+
+// The i-th name of glCallLists' array, before glListBase is added.
+int64_t callListsName(GLenum type, const void* lists, GLsizei i) {
+  const auto* ub = static_cast<const GLubyte*>(lists);
+  auto load = [&](auto tag) {
+    decltype(tag) v;
+    std::memcpy(&v, ub + sizeof v * static_cast<size_t>(i), sizeof v);
+    return v;
+  };
+  switch (type) {
+    case GL_BYTE: return load(GLbyte{});
+    case GL_UNSIGNED_BYTE: return ub[i];
+    case GL_SHORT: return load(GLshort{});
+    case GL_UNSIGNED_SHORT: return load(GLushort{});
+    case GL_INT: return load(GLint{});
+    case GL_UNSIGNED_INT: return load(GLuint{});
+    case GL_FLOAT: return static_cast<int>(load(GLfloat{}));  // (int) of the float, as Mesa casts
+    case GL_2_BYTES: return ub[2 * i] * 256 + ub[2 * i + 1];
+    case GL_3_BYTES: return ub[3 * i] * 65536 + ub[3 * i + 1] * 256 + ub[3 * i + 2];
+    default: return int64_t(ub[4 * i]) * 16777216 + ub[4 * i + 1] * 65536 + ub[4 * i + 2] * 256 + ub[4 * i + 3];
+  }
+}
+
+}  // namespace
+
+void Context::exec_CallLists(GLsizei n, GLenum type, const GLvoid* lists) {
+  ContextImpl& c = *impl_;
+  ListState& L = c.lists;
+  if (listRecording(c)) {
+    cutOpenPrimitive(c);
+    // save_CallLists copies the names when the count and the type make sense.
+    std::shared_ptr<std::vector<uint8_t>> copy;
+    const int size = callListsTypeSize(type);
+    if (n > 0 && size > 0 && lists) {
+      const auto* p = static_cast<const uint8_t*>(lists);
+      copy = std::make_shared<std::vector<uint8_t>>(p, p + static_cast<size_t>(n) * size);
+    }
+    ListCompiler::record(c, [n, type, copy](Context& x) { x.CallLists(n, type, copy ? copy->data() : nullptr); });
+    forgetCompiledState(L);
+    L.savePrim = ListState::SavePrim::Unknown;
+    if (!L.executeToo()) return;
+  }
+  if (type < GL_BYTE || type > GL_4_BYTES) return c.setError(GL_INVALID_ENUM);
+  if (n < 0) return c.setError(GL_INVALID_VALUE);
+  if (n == 0 || !lists) return;
+  for (GLsizei i = 0; i < n; ++i)
+    ListCompiler::execute(*this, static_cast<GLuint>(L.base + callListsName(type, lists, i)));
+}
+
+GLuint Context::exec_GenLists(GLsizei range) {
+  ContextImpl& c = *impl_;
+  c.flushVertices();
+  if (c.insideBeginEnd) {
+    c.setError(GL_INVALID_OPERATION);
+    return 0;
+  }
+  if (range < 0) {
+    c.setError(GL_INVALID_VALUE);
+    return 0;
+  }
+  if (range == 0) return 0;
+  ListState& L = c.lists;
+  // _mesa_HashFindFreeKeyBlock: above the largest name used so far, else the first free block.
+  constexpr GLuint kMaxName = ~GLuint(0) - 1;
+  GLuint base = 0;
+  if (kMaxName - static_cast<GLuint>(range) > L.maxKey) {
+    base = L.maxKey + 1;
+  } else {
+    GLuint run = 0;
+    for (GLuint key = 1; key != kMaxName && !base; ++key) {
+      run = L.lists.count(key) ? 0 : run + 1;
+      if (run == static_cast<GLuint>(range)) base = key - run + 1;
+    }
+    if (!base) return 0;
+  }
+  for (GLsizei i = 0; i < range; ++i) L.lists[base + i] = std::make_shared<DisplayList>();  // reserved, empty
+  L.maxKey = std::max(L.maxKey, base + static_cast<GLuint>(range) - 1);
+  return base;
+}
+
+void Context::exec_DeleteLists(GLuint list, GLsizei range) {
+  ContextImpl& c = *impl_;
+  c.flushVertices();
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (range < 0) return c.setError(GL_INVALID_VALUE);
+  auto& lists = c.lists.lists;
+  const uint64_t end = uint64_t(list) + static_cast<uint64_t>(range);
+  if (static_cast<uint64_t>(range) <= lists.size()) {
+    for (uint64_t i = list; i < end; ++i) lists.erase(static_cast<GLuint>(i));
+  } else {
+    std::erase_if(lists, [&](const auto& kv) { return kv.first >= list && kv.first < end; });
+  }
+}
+
+GLboolean Context::exec_IsList(GLuint list) {
+  ContextImpl& c = *impl_;
+  c.flushVertices();
+  if (c.insideBeginEnd) {
+    c.setError(GL_INVALID_OPERATION);
+    return GL_FALSE;
+  }
+  return list != 0 && c.lists.lists.count(list) ? GL_TRUE : GL_FALSE;
+}
+
+void Context::exec_ListBase(GLuint base) {
+  ContextImpl& c = *impl_;
+  c.flushVertices();
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.lists.base = base;
+}
+
+}  // namespace glff
