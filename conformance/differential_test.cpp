@@ -2,7 +2,10 @@
 // go to glff and to Mesa's OSMesa; after every call both glGetError values must agree, and at the
 // end both images must be identical.
 //   differential_test [SEEDS] [FIRST_SEED] [--verbose]
+#include <array>
 #include <cstdio>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <cstdlib>
 #include <cstring>
 #include <functional>
@@ -21,6 +24,7 @@ struct Call {
   std::string text;
   std::function<void(MesaGL&)> mesa;
   std::function<void(glff::Context&)> glff;
+  GLenum listMode = 0;  // glNewList's mode
 };
 
 #define CALL(TEXT, ...) \
@@ -31,20 +35,64 @@ class Generator {
   explicit Generator(uint32_t seed) : rng_(seed) {}
 
   Call next() {
-    Call c = any();
-    // glMaterial between glBegin and glEnd is a known difference (per-vertex materials are not
-    // implemented; docs/known-differences.md), so the sequences leave it out.
-    while (open_ && c.text.rfind("Material", 0) == 0) c = any();
-    if (c.text == "Begin (left open)") open_ = true;
-    if (c.text == "End" || c.text == "Begin/End") open_ = false;
-    return c;
+    for (;;) {
+      Call c = any();
+      const std::string& t = c.text;
+      // glMaterial between glBegin and glEnd is a known difference (per-vertex materials are not
+      // implemented; docs/known-differences.md), so the sequences leave it out.
+      if (open_ && t.rfind("Material", 0) == 0) continue;
+      // glEndList inside a glBegin being compiled can crash Mesa 22.3 (vbo_save_EndList), and so
+      // can glCallList there followed by glEndList (dlist_fallback): neither while a glBegin is open.
+      if (open_ && (t.rfind("CallList", 0) == 0 || t == "EndList" || t.rfind("NewList", 0) == 0)) continue;
+      // A list may call one other list at most, so that lists calling each other stay a chain
+      // (64 levels deep at worst) and never branch exponentially.
+      if (compiling_ && (t.rfind("CallLists", 0) == 0 || (t.rfind("CallList ", 0) == 0 && calledInList_))) continue;
+      if (t.rfind("CallList ", 0) == 0 && compiling_) calledInList_ = true;
+      if (t.rfind("NewList ", 0) == 0 && !compiling_ && t.rfind("NewList 0", 0) != 0 && c.listMode != GL_FRONT) {
+        compiling_ = true;
+        calledInList_ = false;
+      }
+      if (t == "EndList") compiling_ = false;
+      if (t == "Begin (left open)") open_ = true;
+      if (t == "End" || t.rfind("Begin/End", 0) == 0) open_ = false;
+      return c;
+    }
   }
 
  private:
   bool open_ = false;  // a glBegin of the sequence is still open
+  bool compiling_ = false;     // a glNewList of the sequence is open
+  bool calledInList_ = false;  // the list being compiled calls another
 
   Call any() {
-    switch (pick(26)) {
+    switch (pick(33)) {
+      // Display lists: names 0 (invalid) to 3, both modes and a bad one; nesting, deletion.
+      case 26: {
+        const GLuint n = pick(4);
+        const GLenum m = std::array<GLenum, 4>{GL_COMPILE, GL_COMPILE_AND_EXECUTE, GL_COMPILE, GL_FRONT}[pick(4)];
+        Call c = CALL("NewList " + std::to_string(n) + (m == GL_COMPILE_AND_EXECUTE ? " C&E" : ""), gl.NewList(n, m));
+        c.listMode = m;
+        return c;
+      }
+      case 27: case 28: return CALL("EndList", gl.EndList());
+      case 29: {
+        const GLuint n = pick(4);
+        return CALL("CallList " + std::to_string(n), gl.CallList(n));
+      }
+      case 30: {
+        const std::array<GLubyte, 3> names{GLubyte(pick(4)), GLubyte(pick(4)), GLubyte(pick(4))};
+        const GLenum t = pick(6) == 0 ? GL_DOUBLE : GL_UNSIGNED_BYTE;
+        return CALL("CallLists " + std::to_string(names[0]) + std::to_string(names[1]) + std::to_string(names[2]) + (t == GL_DOUBLE ? " double" : ""), gl.CallLists(3, t, names.data()));
+      }
+      case 31: {
+        const GLuint n = pick(4);
+        const GLsizei r = pick(6) == 0 ? -1 : static_cast<GLsizei>(pick(3));
+        return CALL("DeleteLists", gl.DeleteLists(n, r));
+      }
+      case 32: {
+        const GLuint b = pick(2);
+        return CALL("ListBase " + std::to_string(b), gl.ListBase(b));
+      }
       case 24: {
         static const GLbitfield masks[] = {GL_LIGHTING_BIT, GL_ENABLE_BIT, GL_ALL_ATTRIB_BITS, GL_POLYGON_BIT | GL_DEPTH_BUFFER_BIT,
                                            GL_TRANSFORM_BIT | GL_VIEWPORT_BIT, GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT};
@@ -111,7 +159,7 @@ class Generator {
         const int n = static_cast<int>(pick(9));
         std::vector<float> v;
         for (int i = 0; i < n * 6; ++i) v.push_back(val());
-        return Call{"Begin/End",
+        return Call{"Begin/End " + std::to_string(mode) + " x" + std::to_string(n),
                     [=](MesaGL& gl) { prim(gl, mode, v); },
                     [=](glff::Context& gl) { prim(gl, mode, v); }};
       }
@@ -119,7 +167,7 @@ class Generator {
       case 16: return CALL("End", gl.End());
       case 17: {
         const GLenum m = std::array<GLenum, 4>{GL_FLAT, GL_SMOOTH, GL_LINE, GL_FLAT}[pick(4)];
-        return CALL("ShadeModel", gl.ShadeModel(m));
+        return CALL("ShadeModel " + std::to_string(m), gl.ShadeModel(m));
       }
       case 18: {
         const GLenum m = face();
@@ -183,19 +231,36 @@ class Generator {
 
 }  // namespace
 
-// Renders a sequence in both and says whether the images differ.
-bool imagesDiffer(const std::vector<Call>& seq) {
+// Renders a sequence in both and says whether the images or the glGetError values differ.
+bool sequencesDiffer(const std::vector<Call>& seq) {
   RenderSettings rs;
   rs.width = rs.height = 32;
+  std::vector<GLenum> mesaErrs, glffErrs;
   const Image m = renderMesa(rs, [&](MesaGL& gl) {
-    for (const Call& c : seq) c.mesa(gl);
+    for (const Call& c : seq) {
+      c.mesa(gl);
+      mesaErrs.push_back(gl.GetError());
+    }
     gl.End();
   });
   const Image o = renderGlff(rs, [&](glff::Context& gl) {
-    for (const Call& c : seq) c.glff(gl);
+    for (const Call& c : seq) {
+      c.glff(gl);
+      glffErrs.push_back(gl.GetError());
+    }
     gl.End();
   });
-  return m.rgba8 != o.rgba8;
+  return m.rgba8 != o.rgba8 || mesaErrs != glffErrs;
+}
+
+// sequencesDiffer in a child process: a candidate that crashes Mesa counts as not differing.
+bool differsSafely(const std::vector<Call>& seq) {
+  std::fflush(stdout);
+  const pid_t pid = fork();
+  if (pid == 0) _exit(sequencesDiffer(seq) ? 1 : 0);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  return WIFEXITED(status) && WEXITSTATUS(status) == 1;
 }
 
 // Drops calls while the images still differ, and prints what is left: a small failing case.
@@ -203,11 +268,11 @@ void minimize(int seed) {
   Generator g(static_cast<uint32_t>(seed));
   std::vector<Call> seq;
   for (int i = 0; i < 60; ++i) seq.push_back(g.next());
-  if (!imagesDiffer(seq)) return;
+  if (!differsSafely(seq)) return;
   for (size_t i = seq.size(); i-- > 0;) {
     std::vector<Call> shorter = seq;
     shorter.erase(shorter.begin() + static_cast<long>(i));
-    if (imagesDiffer(shorter)) seq = shorter;
+    if (differsSafely(shorter)) seq = shorter;
   }
   std::printf("seed %d reduces to:", seed);
   for (const Call& c : seq) std::printf(" %s;", c.text.c_str());
@@ -215,6 +280,11 @@ void minimize(int seed) {
 }
 
 int main(int argc, char** argv) {
+  if (argc > 2 && std::string(argv[1]) == "--print") {  // the calls of one seed
+    Generator g(static_cast<uint32_t>(std::atoi(argv[2])));
+    for (int i = 0; i < 60; ++i) std::printf("%d: %s\n", i, g.next().text.c_str());
+    return 0;
+  }
   if (argc > 2 && std::string(argv[1]) == "--minimize") {
     minimize(std::atoi(argv[2]));
     return 0;

@@ -351,8 +351,8 @@ const char* capName(GLenum cap) {
 
 // A draw compiled into a display list (save_DrawArrays, save_DrawElementsBaseVertex): after
 // Mesa's compile-time checks, each element is emitted with glArrayElement's calls between a
-// glBegin and a glEnd whose vertices leave the current attributes alone when replayed. Under
-// GL_COMPILE_AND_EXECUTE those calls also run now, as Mesa's loopback replay of the node does.
+// glBegin and a glEnd whose vertices leave the current attributes alone when replayed. (Under
+// GL_COMPILE_AND_EXECUTE the node runs in immediate mode when complete, as Mesa's loopback does.)
 template <class Element>
 void compileDraw(Context& self, GLenum mode, GLsizei count, GLenum modeError, Element element) {
   ContextImpl& c = self.impl();
@@ -361,16 +361,9 @@ void compileDraw(Context& self, GLenum mode, GLsizei count, GLenum modeError, El
   if (count < 0) return listCompileError(c, GL_INVALID_VALUE);
   if (modeError) return listCompileError(c, modeError);
   if (!drawable) return;
-  const bool now = listBegin(c, mode, /*noCurrentUpdate=*/true);
-  if (now) {
-    ListInternalScope running(c.lists);
-    self.Begin(mode);
-  }
+  listBegin(c, mode, /*noCurrentUpdate=*/true);
   for (GLsizei k = 0; k < count; ++k) self.ArrayElement(element(k));
-  if (listEnd(c)) {
-    ListInternalScope running(c.lists);
-    self.End();
-  }
+  listEnd(c);
 }
 
 }  // namespace

@@ -55,8 +55,8 @@ void setSecondary(ContextImpl& c, float r, float g, float b) {
 void vertex(ContextImpl& c, float x, float y, float z, float w) {
   if (listRecording(c)) {
     const float pos[4] = {x, y, z, w};
-    if (listInsideBeginEnd(c)) listVertex(c, pos);
-    else listRecord(c, [=](Context& q) { q.Vertex4f(x, y, z, w); });  // replayed inside an outer glBegin
+    if (listInsideBeginEnd(c)) return listVertex(c, pos);  // runs with its node
+    listRecord(c, [=](Context& q) { q.Vertex4f(x, y, z, w); });  // replayed inside an outer glBegin
     if (!listExecuteToo(c)) return;
   }
   // Outside glBegin/glEnd a vertex only sets the current position (Mesa records no error).

@@ -109,6 +109,7 @@ void warnUnimplemented(const char* name) {
 
 Context::Context(const ContextConfig& config) : impl_(std::make_unique<ContextImpl>()) {
   ContextImpl& c = *impl_;
+  c.owner = this;
   c.config = config;
   // GL 1.5 table 6.10: light 0 is white; the others are black.
   c.lighting.lights[0].diffuse = {1, 1, 1, 1};

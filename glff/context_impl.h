@@ -28,6 +28,8 @@ namespace glff {
   } while (0)
 
 struct ContextImpl {
+  Context* owner = nullptr;  // the Context whose state this is (display lists replay through it)
+
   // --- GL state ---
   Lighting lighting;
   Viewport viewport;

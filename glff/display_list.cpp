@@ -153,6 +153,12 @@ struct ListCompiler {
     if (node->format >= kListMaterial0) node->loopback = true;
     L.building->nodes.push_back(node);
     L.building->commands.push_back([node](Context& x) { playNode(x, *node); });
+    // GL_COMPILE_AND_EXECUTE runs a node once it is complete, in immediate mode
+    // (compile_vertex_list's loopback), so glBegin is not open in the meantime.
+    if (L.executeToo()) {
+      ListInternalScope running(L);
+      loopback(*c.owner, *node);
+    }
   }
 
   // upgrade_vertex and wrap_buffers: an attribute first given inside a primitive, after the node
@@ -310,17 +316,21 @@ void listRecord(ContextImpl& c, ListCommand command) { ListCompiler::record(c, s
 
 bool listBegin(ContextImpl& c, GLenum mode, bool noCurrentUpdate) {
   ListState& L = c.lists;
+  // A recursive glBegin (_save_Begin, whatever the mode) or a bad mode (save_Begin) is compiled
+  // as the error, and not run now.
+  if (L.savePrim == ListState::SavePrim::Inside) {
+    compileError(c, GL_INVALID_OPERATION);
+    return false;
+  }
   if (mode > GL_POLYGON) {
     compileError(c, GL_INVALID_ENUM);
-  } else if (L.savePrim == ListState::SavePrim::Inside) {
-    compileError(c, GL_INVALID_OPERATION);  // recursive glBegin
-  } else {
-    L.savePrim = ListState::SavePrim::Inside;
-    if (!L.node) L.node = std::make_shared<VertexNode>();
-    L.node->noCurrentUpdate = noCurrentUpdate;  // vbo_save_NotifyBegin: the last glBegin decides
-    L.node->prims.push_back(ListPrim{mode, static_cast<uint32_t>(L.node->vertices.size()), 0, true, false});
+    return false;
   }
-  return L.executeToo();
+  L.savePrim = ListState::SavePrim::Inside;
+  if (!L.node) L.node = std::make_shared<VertexNode>();
+  L.node->noCurrentUpdate = noCurrentUpdate;  // vbo_save_NotifyBegin: the last glBegin decides
+  L.node->prims.push_back(ListPrim{mode, static_cast<uint32_t>(L.node->vertices.size()), 0, true, false});
+  return false;  // runs with its node
 }
 
 bool listEnd(ContextImpl& c) {
@@ -332,6 +342,7 @@ bool listEnd(ContextImpl& c) {
     p.count = static_cast<uint32_t>(L.node->vertices.size()) - p.start;
     p.end = true;
     L.savePrim = ListState::SavePrim::Outside;
+    return false;  // runs with its node
   }
   return L.executeToo();
 }
@@ -414,7 +425,7 @@ bool listMaterial(ContextImpl& c, GLenum face, GLenum pname, const float* params
       if (front) listAttrib(c, kListMaterial0 << attr, v);
       if (back) listAttrib(c, kListMaterial0 << (attr + 1), v);
     }
-    return L.executeToo();
+    return false;  // runs with its node
   }
   // save_Materialfv: a value equal to the one compiled last for every attribute it sets is dropped.
   unsigned bits = 0;
@@ -470,12 +481,12 @@ void cutOpenPrimitive(ContextImpl& c) {
 
 void Context::exec_NewList(GLuint name, GLenum mode) {
   ContextImpl& c = *impl_;
+  ListState& L = c.lists;
+  if (L.compiling()) return c.setError(GL_INVALID_OPERATION);  // save_NewList, whatever the arguments
   GLFF_OUTSIDE_BEGIN_END(c);
   c.flushVertices();
-  ListState& L = c.lists;
   if (name == 0) return c.setError(GL_INVALID_VALUE);
   if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) return c.setError(GL_INVALID_ENUM);
-  if (L.compiling()) return c.setError(GL_INVALID_OPERATION);
   L.name = name;
   L.mode = mode;
   L.building = std::make_shared<DisplayList>();
@@ -577,8 +588,9 @@ void Context::exec_CallLists(GLsizei n, GLenum type, const GLvoid* lists) {
   if (type < GL_BYTE || type > GL_4_BYTES) return c.setError(GL_INVALID_ENUM);
   if (n < 0) return c.setError(GL_INVALID_VALUE);
   if (n == 0 || !lists) return;
+  const GLuint base = L.base;  // read once: a list that calls glListBase does not move the rest
   for (GLsizei i = 0; i < n; ++i)
-    ListCompiler::execute(*this, static_cast<GLuint>(L.base + callListsName(type, lists, i)));
+    ListCompiler::execute(*this, static_cast<GLuint>(base + callListsName(type, lists, i)));
 }
 
 GLuint Context::exec_GenLists(GLsizei range) {

@@ -146,6 +146,7 @@ bool listCompileAttrib(ContextImpl& c, unsigned bit, const float* v, Replay repl
   if (!listRecording(c)) return true;
   if (listInsideBeginEnd(c)) {
     listAttrib(c, bit, v);
+    return false;  // runs with its node
   } else {
     listSeen(c, bit, v);
     listRecord(c, std::move(replay));

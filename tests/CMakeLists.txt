@@ -13,6 +13,7 @@ glff_unit_test(lighting_test)
 glff_unit_test(raster_test)
 glff_unit_test(mesa_rules_test)
 glff_unit_test(api_test)
+glff_unit_test(display_list_test)
 glff_unit_test(arrays_test)
 
 # The OSMesa drop-in end to end (needs Mesa's OSMesa and GLU to compare against).
