@@ -38,9 +38,6 @@ class Generator {
     for (;;) {
       Call c = any();
       const std::string& t = c.text;
-      // glMaterial between glBegin and glEnd is a known difference (per-vertex materials are not
-      // implemented; docs/known-differences.md), so the sequences leave it out.
-      if (open_ && t.rfind("Material", 0) == 0) continue;
       // glEndList inside a glBegin being compiled can crash Mesa 22.3 (vbo_save_EndList), and so
       // can glCallList there followed by glEndList (dlist_fallback): neither while a glBegin is open.
       if (open_ && (t.rfind("CallList", 0) == 0 || t == "EndList" || t.rfind("NewList", 0) == 0)) continue;

@@ -275,6 +275,7 @@ void drawIndexed(ContextImpl& c, GLenum mode, GLsizei count, GLenum type, const 
   if (tooMany(count)) return;
   warnPrimitiveRestart(c);
   beginDraw(c, mode, true);
+  c.batch.varying = s.color ? kAttribColor : 0u;  // the colour is per vertex only from an array
   for (GLsizei k = 0; k < count; ++k) emitVertex(c, s, elementIndex(type, indices, k));
   endDraw(c);
 }
@@ -615,6 +616,7 @@ void Context::exec_DrawArrays(GLenum mode, GLint first, GLsizei count) {
   // (out-of-bounds fetches), the others read normally (checked against OSMesa).
   warnPrimitiveRestart(c);
   beginDraw(c, mode, false);
+  c.batch.varying = s.color ? kAttribColor : 0u;
   for (int64_t i = first; i < int64_t(first) + count; ++i) emitVertex(c, s, i, i < 0);
   endDraw(c);
 }

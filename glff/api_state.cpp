@@ -240,20 +240,33 @@ void materialfv(ContextImpl& c, GLenum face, GLenum pname, const GLfloat* params
       c.setError(GL_INVALID_ENUM);
       return;
   }
-  if (c.insideBeginEnd)
-    warnOnce("glMaterial between glBegin and glEnd applies to the whole pending batch, not per vertex (not implemented yet)");
-  c.flushVertices();
   if (!c.insideBeginEnd) c.materialPending = true;
+  // Each attribute it sets is a vertex attribute of Mesa's vertex format (MAT_ATTR), in this
+  // order: the front face's properties, then the back's (ambient before diffuse).
+  const float shininess[4] = {params[0], 0, 0, 1};
+  const float* value = pname == GL_SHININESS ? shininess : params;
+  if (pname == GL_SHININESS) bits = kMatShininess;
   const auto tracked = c.lighting.trackedMask();
   for (int f = 0; f < 2; ++f) {
     if ((f == 0 && face == GL_BACK) || (f == 1 && face == GL_FRONT)) continue;
-    Material& m = c.lighting.material[f];
     const unsigned b = bits & ~tracked[f];
-    if (pname == GL_SHININESS) m.shininess = params[0];
-    if (b & kMatAmbient) std::copy(params, params + 4, m.ambient.begin());
-    if (b & kMatDiffuse) std::copy(params, params + 4, m.diffuse.begin());
-    if (b & kMatSpecular) std::copy(params, params + 4, m.specular.begin());
-    if (b & kMatEmission) std::copy(params, params + 4, m.emission.begin());
+    Material& m = c.lighting.material[f];
+    for (int prop = 0; prop < 5; ++prop) {
+      if (!(b & (1u << prop))) continue;
+      const int attr = 2 * prop + f;
+      if (!(c.execFormat & (kAttribMaterial0 << attr))) {
+        upgradeFormat(c);
+        c.addMaterialToFormat(attr);
+      }
+      std::copy(value, value + 4, c.execMaterial[attr]);
+      switch (prop) {
+        case 0: std::copy(value, value + 4, m.ambient.begin()); break;
+        case 1: std::copy(value, value + 4, m.diffuse.begin()); break;
+        case 2: std::copy(value, value + 4, m.specular.begin()); break;
+        case 3: std::copy(value, value + 4, m.emission.begin()); break;
+        default: m.shininess = value[0];
+      }
+    }
   }
 }
 

@@ -9,8 +9,6 @@ namespace glff {
 
 namespace {
 
-enum AttribBit : unsigned { kAttrColor = 1, kAttrNormal = 2, kAttrSecondary = 4, kAttrEdge = 8 };
-
 using mesa::byteToFloat;
 using mesa::ubyteToFloat;
 using mesa::shortToFloat;
@@ -18,37 +16,49 @@ using mesa::ushortToFloat;
 using mesa::intToFloat;
 using mesa::uintToFloat;
 
-// An attribute call. Outside glBegin/glEnd, one that is not yet part of the pending vertices'
-// format makes Mesa flush them first (vbo_exec_wrap_upgrade_vertex); inside, it ends merging.
-void noteAttrib(ContextImpl& c, unsigned bit) {
-  if (c.perVertexAttribs & bit) return;
+}  // namespace
+
+// An attribute call joins Mesa's vertex format (vbo_exec_fixup_vertex). One not yet in it makes
+// Mesa draw the pending vertices first (vbo_exec_wrap_upgrade_vertex); outside glBegin/glEnd,
+// after more than 8 of them, the format then restarts with this attribute alone. Inside, the
+// pending primitive goes on in the new format (glff does not split it; it only ends merging).
+void upgradeFormat(ContextImpl& c) {
   if (c.insideBeginEnd) {
-    c.perVertexAttribs |= bit;
     c.mergeable = false;
   } else if (c.batch.size() > 0) {
-    c.flushVertices();
+    const bool restart = c.batch.size() > 8;
+    c.drawPending();
+    if (restart) c.execFormat = 0;
   }
 }
 
+void noteAttrib(ContextImpl& c, unsigned bit) {
+  if (c.execFormat & bit) return;
+  upgradeFormat(c);
+  c.execFormat |= bit;
+}
+
+namespace {
+
 void setColor(ContextImpl& c, float r, float g, float b, float a) {
   const float v[4] = {r, g, b, a};
-  if (!listCompileAttrib(c, kListColor, v, [=](Context& x) { x.Color4f(r, g, b, a); })) return;
-  noteAttrib(c, kAttrColor);
+  if (!listCompileAttrib(c, kAttribColor, v, [=](Context& x) { x.Color4f(r, g, b, a); })) return;
+  noteAttrib(c, kAttribColor);
   c.current.color = {r, g, b, a};
   if (c.lighting.colorMaterialEnabled) c.updateColorMaterial();
 }
 
 void setNormal(ContextImpl& c, float x, float y, float z) {
   const float v[3] = {x, y, z};
-  if (!listCompileAttrib(c, kListNormal, v, [=](Context& q) { q.Normal3f(x, y, z); })) return;
-  noteAttrib(c, kAttrNormal);
+  if (!listCompileAttrib(c, kAttribNormal, v, [=](Context& q) { q.Normal3f(x, y, z); })) return;
+  noteAttrib(c, kAttribNormal);
   c.current.normal = {x, y, z};
 }
 
 void setSecondary(ContextImpl& c, float r, float g, float b) {
   const float v[3] = {r, g, b};
-  if (!listCompileAttrib(c, kListSecondary, v, [=](Context& x) { x.SecondaryColor3f(r, g, b); })) return;
-  noteAttrib(c, kAttrSecondary);
+  if (!listCompileAttrib(c, kAttribSecondary, v, [=](Context& x) { x.SecondaryColor3f(r, g, b); })) return;
+  noteAttrib(c, kAttribSecondary);
   c.current.secondaryColor = {r, g, b, 1.0f};
 }
 
@@ -62,8 +72,24 @@ void vertex(ContextImpl& c, float x, float y, float z, float w) {
   // Outside glBegin/glEnd a vertex only sets the current position (Mesa records no error).
   if (!c.insideBeginEnd) return;
   const float pos[4] = {x, y, z, w};
+  c.execFormat |= kAttribPosition;
   appendVertex(c, pos, c.current.normal.data(), c.current.color.data(), c.current.secondaryColor.data(),
                c.current.edgeFlag);
+  // The vertex carries the format's material values; a batch that did not have one yet (drawn
+  // and cleared while the format stayed) starts it at this vertex's value.
+  VertexBatch& b = c.batch;
+  if ((c.execFormat | b.varying) & kAttribMaterials) {
+    for (int i = 0; i < kMaterialAttribs; ++i) {
+      if (!((c.execFormat | b.varying) & (kAttribMaterial0 << i))) continue;
+      if (!(c.execFormat & (kAttribMaterial0 << i))) c.addMaterialToFormat(i);  // keeps the batch whole
+      for (int ch = 0; ch < 4; ++ch) {
+        std::vector<float>& m = b.mat[i][ch];
+        m.resize(b.size() - 1, c.execMaterial[i][ch]);
+        m.push_back(c.execMaterial[i][ch]);
+      }
+    }
+  }
+  b.varying |= c.execFormat & (kAttribColor | kAttribMaterials);
 }
 
 // vbo_merge_draws: only these modes merge, and only after a complete last primitive.
@@ -123,7 +149,15 @@ void Context::exec_Begin(GLenum mode) {
     c.setError(GL_INVALID_ENUM);
     return;
   }
+  // Attributes given since the format was reset but before any vertex are not made per-vertex:
+  // the format restarts (vbo_exec Begin's "isolate attributes occurring outside begin/end").
+  if (c.execFormat && !(c.execFormat & kAttribPosition)) {
+    c.drawPending();  // FLUSH_STORED_VERTICES: primitives without vertices, if any
+    c.execFormat = 0;
+    c.batch.varying = 0;
+  }
   c.insideBeginEnd = true;
+  c.immediatePending = true;
   c.beginMode = mode;
   VertexBatch& b = c.batch;
   if (c.mergeable && !b.prims.empty() && canMerge(b.prims.back(), mode)) return;
@@ -252,8 +286,8 @@ void Context::exec_SecondaryColor3ubv(const GLubyte* v) { if (v) SecondaryColor3
 // --- glEdgeFlag ---
 void Context::exec_EdgeFlag(GLboolean flag) {
   const float v = flag ? 1.0f : 0.0f;
-  if (!listCompileAttrib(*impl_, kListEdge, &v, [=](Context& x) { x.EdgeFlag(flag); })) return;
-  noteAttrib(*impl_, kAttrEdge);
+  if (!listCompileAttrib(*impl_, kAttribEdge, &v, [=](Context& x) { x.EdgeFlag(flag); })) return;
+  noteAttrib(*impl_, kAttribEdge);
   impl_->current.edgeFlag = flag != GL_FALSE;
 }
 void Context::exec_EdgeFlagv(const GLboolean* flag) { if (flag) EdgeFlag(*flag); }

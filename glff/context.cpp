@@ -17,6 +17,10 @@ const char* version() { return "0.1.0"; }
 void VertexBatch::clear() {
   for (auto* v : {&x, &y, &z, &w, &nx, &ny, &nz, &r, &g, &b, &a, &sr, &sg, &sb}) v->clear();
   edge.clear();
+  for (auto& attr : mat)
+    if (!attr[0].empty())
+      for (auto& comp : attr) comp.clear();
+  varying = 0;
   prims.clear();
 }
 
@@ -38,10 +42,42 @@ void ContextImpl::flushVertices() {
   // that change state (glMaterial) take effect on the pending batch instead.
   if (insideBeginEnd) return;
   mergeable = false;
-  if (batch.prims.empty()) return;
+  if (immediatePending) {  // vbo_exec_FlushVertices_internal: vbo_reset_all_attr
+    immediatePending = false;
+    execFormat = 0;
+  }
+  if (batch.prims.empty()) {
+    batch.varying &= execFormat;  // nothing pending: what is per vertex is the format
+    return;
+  }
   materialPending = false;
   drawBatch(*this);
-  perVertexAttribs = 0;
+}
+
+void ContextImpl::drawPending() {
+  mergeable = false;
+  if (!batch.prims.empty()) drawBatch(*this);
+}
+
+void ContextImpl::addMaterialToFormat(int attr) {
+  const unsigned bit = kAttribMaterial0 << attr;
+  if (execFormat & bit) return;
+  execFormat |= bit;
+  // The value until now: the material state (attribute 2 * property + face).
+  const Material& m = lighting.material[attr & 1];
+  const float* v = nullptr;
+  switch (attr / 2) {
+    case 0: v = m.ambient.data(); break;
+    case 1: v = m.diffuse.data(); break;
+    case 2: v = m.specular.data(); break;
+    case 3: v = m.emission.data(); break;
+  }
+  const float shin[4] = {m.shininess, 0, 0, 1};
+  if (!v) v = shin;
+  std::copy(v, v + 4, execMaterial[attr]);
+  if (batch.varying & bit) return;
+  batch.varying |= bit;
+  for (int ch = 0; ch < 4; ++ch) batch.mat[attr][ch].assign(batch.size(), v[ch]);
 }
 
 void ContextImpl::updateColorMaterial() {

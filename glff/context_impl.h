@@ -68,8 +68,19 @@ struct ContextImpl {
   VertexBatch batch;
   // Set when a state call or a vertex format change ends Mesa's draw merging (vbo_merge_draws).
   bool mergeable = false;
-  // Attributes sent between glBegin and glEnd since the last flush: Mesa's vertex format.
-  unsigned perVertexAttribs = 0;
+  // Mesa's immediate-mode vertex format (vbo_exec): the attributes (VertexAttribBit) given since
+  // the format was last reset, each vertex of the batch carrying their values; and the material
+  // values it carries (exec->vtx.attrptr for the material attributes).
+  unsigned execFormat = 0;
+  float execMaterial[kMaterialAttribs][4] = {};
+  // A glBegin since the last flush (NeedFlush & FLUSH_STORED_VERTICES): only then does a flush
+  // reset the vertex format.
+  bool immediatePending = false;
+  // Draws the batch now, keeping the vertex format (vbo_exec_wrap_buffers).
+  void drawPending();
+  // A material attribute joins the vertex format: the vertices already in the batch get the
+  // value it had (vbo_exec_wrap_upgrade_vertex).
+  void addMaterialToFormat(int attr);
 
   // --- Framebuffer ---
   Framebuffer fb;
@@ -95,6 +106,11 @@ void beginDraw(ContextImpl& c, GLenum mode, bool indexed);
 void appendVertex(ContextImpl& c, const float pos[4], const float normal[3], const float color[4],
                   const float secondary[3], bool edgeFlag);
 void endDraw(ContextImpl& c);
+
+// An attribute call joins Mesa's vertex format (api_vertex.cpp): upgradeFormat is what a new one
+// does to the pending vertices, noteAttrib both.
+void upgradeFormat(ContextImpl& c);
+void noteAttrib(ContextImpl& c, unsigned bit);
 
 // A GL enum's name, for messages ("GL_LIGHT0"); hex when unknown.
 std::string enumName(GLenum e);

@@ -149,8 +149,6 @@ struct ListCompiler {
     copyAttribs(L.seen, L.vtx, node->format);
     if (node->prims.empty()) return;
     compileNode(*node);
-    // Per-vertex materials are replayed in immediate mode for now (docs/known-differences.md).
-    if (node->format >= kListMaterial0) node->loopback = true;
     L.building->nodes.push_back(node);
     L.building->commands.push_back([node](Context& x) { playNode(x, *node); });
     // GL_COMPILE_AND_EXECUTE runs a node once it is complete, in immediate mode
@@ -204,12 +202,12 @@ struct ListCompiler {
   }
 
   static void copyAttribs(ListVertex& to, const ListVertex& from, unsigned bits) {
-    if (bits & kListNormal) std::copy(from.normal, from.normal + 3, to.normal);
-    if (bits & kListColor) std::copy(from.color, from.color + 4, to.color);
-    if (bits & kListSecondary) std::copy(from.secondary, from.secondary + 3, to.secondary);
-    if (bits & kListEdge) to.edge = from.edge;
-    for (int i = 0; i < kListMaterials; ++i)
-      if (bits & (kListMaterial0 << i)) std::copy(from.material[i], from.material[i] + 4, to.material[i]);
+    if (bits & kAttribNormal) std::copy(from.normal, from.normal + 3, to.normal);
+    if (bits & kAttribColor) std::copy(from.color, from.color + 4, to.color);
+    if (bits & kAttribSecondary) std::copy(from.secondary, from.secondary + 3, to.secondary);
+    if (bits & kAttribEdge) to.edge = from.edge;
+    for (int i = 0; i < kMaterialAttribs; ++i)
+      if (bits & (kAttribMaterial0 << i)) std::copy(from.material[i], from.material[i] + 4, to.material[i]);
   }
 
   static void record(ContextImpl& c, ListCommand command) {
@@ -234,9 +232,9 @@ struct ListCompiler {
     const Current& cur = c.current;
     for (uint32_t i : n.indices) {
       const ListVertex& v = n.vertices[i];
-      const float* nrm = (n.format & kListNormal) ? v.normal : cur.normal.data();
-      const float* col = (n.format & kListColor) ? v.color : cur.color.data();
-      const float* sec = (n.format & kListSecondary) ? v.secondary : cur.secondaryColor.data();
+      const float* nrm = (n.format & kAttribNormal) ? v.normal : cur.normal.data();
+      const float* col = (n.format & kAttribColor) ? v.color : cur.color.data();
+      const float* sec = (n.format & kAttribSecondary) ? v.secondary : cur.secondaryColor.data();
       b.x.push_back(v.pos[0]);
       b.y.push_back(v.pos[1]);
       b.z.push_back(v.pos[2]);
@@ -251,8 +249,13 @@ struct ListCompiler {
       b.sr.push_back(sec[0]);
       b.sg.push_back(sec[1]);
       b.sb.push_back(sec[2]);
-      b.edge.push_back(((n.format & kListEdge) ? v.edge : cur.edgeFlag) ? 1 : 0);
+      b.edge.push_back(((n.format & kAttribEdge) ? v.edge : cur.edgeFlag) ? 1 : 0);
+      if ((n.format & kAttribMaterials))
+        for (int m = 0; m < kMaterialAttribs; ++m)
+          if (n.format & (kAttribMaterial0 << m))
+            for (int ch = 0; ch < 4; ++ch) b.mat[m][ch].push_back(v.material[m][ch]);
     }
+    b.varying = n.format & (kAttribColor | kAttribMaterials);
     b.prims = n.draws;
     c.flushVertices();
     if (!n.noCurrentUpdate) copyToCurrent(c, n);
@@ -263,13 +266,25 @@ struct ListCompiler {
     if (n.vertices.empty()) return;
     const ListVertex& v = n.vertices[n.lastVertex];
     bool colorChanged = false;
-    if (n.format & kListNormal) std::copy(v.normal, v.normal + 3, c.current.normal.begin());
-    if (n.format & kListColor) {
+    if (n.format & kAttribNormal) std::copy(v.normal, v.normal + 3, c.current.normal.begin());
+    if (n.format & kAttribColor) {
       colorChanged = std::memcmp(v.color, c.current.color.data(), sizeof v.color) != 0;
       std::copy(v.color, v.color + 4, c.current.color.begin());
     }
-    if (n.format & kListSecondary) std::copy(v.secondary, v.secondary + 3, c.current.secondaryColor.begin());
-    if (n.format & kListEdge) c.current.edgeFlag = v.edge;
+    if (n.format & kAttribSecondary) std::copy(v.secondary, v.secondary + 3, c.current.secondaryColor.begin());
+    if (n.format & kAttribEdge) c.current.edgeFlag = v.edge;
+    for (int i = 0; i < kMaterialAttribs; ++i) {
+      if (!(n.format & (kAttribMaterial0 << i))) continue;
+      Material& m = c.lighting.material[i & 1];
+      const float* x = v.material[i];
+      switch (i / 2) {
+        case 0: std::copy(x, x + 4, m.ambient.begin()); break;
+        case 1: std::copy(x, x + 4, m.diffuse.begin()); break;
+        case 2: std::copy(x, x + 4, m.specular.begin()); break;
+        case 3: std::copy(x, x + 4, m.emission.begin()); break;
+        default: m.shininess = x[0];
+      }
+    }
     if (colorChanged && c.lighting.colorMaterialEnabled) c.updateColorMaterial();
   }
 
@@ -280,12 +295,12 @@ struct ListCompiler {
       // A continued primitive starts with vertices the immediate-mode replay has already sent.
       for (uint32_t j = p.start + (p.begin ? 0 : std::min(n.wrapCount, p.count)); j < p.start + p.count; ++j) {
         const ListVertex& v = n.vertices[j];
-        for (int i = 0; i < kListMaterials; ++i)
-          if (n.format & (kListMaterial0 << i)) x.Materialfv(materialFace(i), materialPname(i), v.material[i]);
-        if (n.format & kListNormal) x.Normal3fv(v.normal);
-        if (n.format & kListColor) x.Color4fv(v.color);
-        if (n.format & kListSecondary) x.SecondaryColor3fv(v.secondary);
-        if (n.format & kListEdge) x.EdgeFlag(v.edge ? GL_TRUE : GL_FALSE);
+        for (int i = 0; i < kMaterialAttribs; ++i)
+          if (n.format & (kAttribMaterial0 << i)) x.Materialfv(materialFace(i), materialPname(i), v.material[i]);
+        if (n.format & kAttribNormal) x.Normal3fv(v.normal);
+        if (n.format & kAttribColor) x.Color4fv(v.color);
+        if (n.format & kAttribSecondary) x.SecondaryColor3fv(v.secondary);
+        if (n.format & kAttribEdge) x.EdgeFlag(v.edge ? GL_TRUE : GL_FALSE);
         x.Vertex4fv(v.pos);
       }
       if (p.end) x.End();
@@ -358,13 +373,13 @@ void listAttrib(ContextImpl& c, unsigned bit, const float* v) {
   }
   ListVertex& x = L.vtx;
   switch (bit) {
-    case kListNormal: std::copy(v, v + 3, x.normal); break;
-    case kListColor: std::copy(v, v + 4, x.color); break;
-    case kListSecondary: std::copy(v, v + 3, x.secondary); break;
-    case kListEdge: x.edge = v[0] != 0.0f; break;
+    case kAttribNormal: std::copy(v, v + 3, x.normal); break;
+    case kAttribColor: std::copy(v, v + 4, x.color); break;
+    case kAttribSecondary: std::copy(v, v + 3, x.secondary); break;
+    case kAttribEdge: x.edge = v[0] != 0.0f; break;
     default:
-      for (int i = 0; i < kListMaterials; ++i)
-        if (bit == (kListMaterial0 << i)) std::copy(v, v + 4, x.material[i]);
+      for (int i = 0; i < kMaterialAttribs; ++i)
+        if (bit == (kAttribMaterial0 << i)) std::copy(v, v + 4, x.material[i]);
   }
 }
 
@@ -373,13 +388,13 @@ void listSeen(ContextImpl& c, unsigned bit, const float* v) {
   L.known |= bit;
   ListVertex from;
   switch (bit) {
-    case kListColor: std::copy(v, v + 4, from.color); break;
-    case kListNormal: std::copy(v, v + 3, from.normal); break;
-    case kListSecondary: std::copy(v, v + 3, from.secondary); break;
-    case kListEdge: from.edge = v[0] != 0.0f; break;
+    case kAttribColor: std::copy(v, v + 4, from.color); break;
+    case kAttribNormal: std::copy(v, v + 3, from.normal); break;
+    case kAttribSecondary: std::copy(v, v + 3, from.secondary); break;
+    case kAttribEdge: from.edge = v[0] != 0.0f; break;
     default:
-      for (int i = 0; i < kListMaterials; ++i)
-        if (bit == (kListMaterial0 << i)) std::copy(v, v + 4, from.material[i]);
+      for (int i = 0; i < kMaterialAttribs; ++i)
+        if (bit == (kAttribMaterial0 << i)) std::copy(v, v + 4, from.material[i]);
   }
   ListCompiler::copyAttribs(L.seen, from, bit);
 }
@@ -422,8 +437,8 @@ bool listMaterial(ContextImpl& c, GLenum face, GLenum pname, const float* params
                         args > 1 ? params[3] : 1.0f};
     for (int attr : {first, second}) {
       if (attr < 0) continue;
-      if (front) listAttrib(c, kListMaterial0 << attr, v);
-      if (back) listAttrib(c, kListMaterial0 << (attr + 1), v);
+      if (front) listAttrib(c, kAttribMaterial0 << attr, v);
+      if (back) listAttrib(c, kAttribMaterial0 << (attr + 1), v);
     }
     return false;  // runs with its node
   }
@@ -435,8 +450,8 @@ bool listMaterial(ContextImpl& c, GLenum face, GLenum pname, const float* params
     if (back) bits |= 1u << (attr + 1);
   }
   const float v4[4] = {params[0], args > 1 ? params[1] : 0.0f, args > 1 ? params[2] : 0.0f, args > 3 ? params[3] : 1.0f};
-  for (int i = 0; i < kListMaterials; ++i)
-    if (bits & (1u << i)) listSeen(c, kListMaterial0 << i, v4);
+  for (int i = 0; i < kMaterialAttribs; ++i)
+    if (bits & (1u << i)) listSeen(c, kAttribMaterial0 << i, v4);
   for (int i = 0; i < 12; ++i) {
     if (!(bits & (1u << i))) continue;
     if (L.materialSize[i] == args && std::equal(params, params + args, L.material[i])) {

@@ -23,17 +23,7 @@ namespace glff {
 class Context;
 struct ContextImpl;
 
-// The per-vertex attributes a node can store (vbo_save's attrsz[] != 0).
-enum ListAttrib : unsigned {
-  kListNormal = 1u << 0,
-  kListColor = 1u << 1,
-  kListSecondary = 1u << 2,
-  kListEdge = 1u << 3,
-  // Material attribute i (Mesa's MAT_ATTRIB_FRONT_AMBIENT = 0, BACK_AMBIENT, FRONT_DIFFUSE, ...,
-  // FRONT_SHININESS = 8, BACK_SHININESS = 9) is bit kListMaterial0 << i.
-  kListMaterial0 = 1u << 4,
-};
-constexpr int kListMaterials = 10;
+// The per-vertex attributes a node can store (vbo_save's attrsz[] != 0): VertexAttribBit.
 
 struct ListVertex {
   float pos[4] = {0, 0, 0, 1};
@@ -41,7 +31,7 @@ struct ListVertex {
   float color[4] = {1, 1, 1, 1};
   float secondary[3] = {0, 0, 0};
   bool edge = true;
-  float material[kListMaterials][4] = {};
+  float material[kMaterialAttribs][4] = {};
 };
 
 // One glBegin/glEnd block of a node (struct _mesa_prim): begin/end are false for a block cut by
@@ -53,7 +43,7 @@ struct ListPrim {
 };
 
 struct VertexNode {
-  unsigned format = 0;  // ListAttrib bits stored per vertex; the others come from the current state
+  unsigned format = 0;  // VertexAttribBit: stored per vertex; the others come from the current state
   std::vector<ListVertex> vertices;
   std::vector<ListPrim> prims;
   bool noCurrentUpdate = false;  // from glDrawArrays/glDrawElements/...: current values untouched

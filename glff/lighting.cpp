@@ -21,20 +21,22 @@ namespace glff {
 
 namespace {
 
+// perVertexMaterial: some material property comes from the vertex (colour material or glMaterial
+// between vertices) rather than from the state.
 struct RuntimeKey {
-  bool twoSide, separate, localViewer, shininessZero, tracked;
+  bool twoSide, separate, localViewer, shininessZero, perVertexMaterial;
   explicit RuntimeKey(const LightingKey& k)
       : twoSide(k.twoSide),
         separate(k.separateSpecular),
         localViewer(k.localViewer),
         shininessZero(k.shininessZero),
-        tracked(k.tracked[0] != 0 || k.tracked[1] != 0) {}
+        perVertexMaterial((k.tracked[0] | k.tracked[1] | k.varyingMat[0] | k.varyingMat[1]) != 0) {}
 };
 
-template <bool TwoSide, bool Separate, bool LocalViewer, bool ShininessZero, bool Tracked>
+template <bool TwoSide, bool Separate, bool LocalViewer, bool ShininessZero, bool PerVertexMaterial>
 struct StaticKey {
   static constexpr bool twoSide = TwoSide, separate = Separate, localViewer = LocalViewer,
-                        shininessZero = ShininessZero, tracked = Tracked;
+                        shininessZero = ShininessZero, perVertexMaterial = PerVertexMaterial;
   explicit StaticKey(const LightingKey&) {}
 };
 
@@ -56,6 +58,7 @@ template <bool Fma, class K>
   const size_t n = in.size();
   const int faces = k.twoSide ? 2 : 1;
   const auto& tracked = ds.key.tracked;
+  const auto& varyingMat = ds.key.varyingMat;
 
   for (size_t v = 0; v < n; ++v) {
     const float N[3] = {out.nrm[0][v], out.nrm[1][v], out.nrm[2][v]};
@@ -67,16 +70,34 @@ template <bool Fma, class K>
     }
     const float vc[4] = {in.r[v], in.g[v], in.b[v], in.a[v]};
 
+    // The material properties this vertex gives itself (get_material): the vertex colour where
+    // colour material tracks it, else the vertex's glMaterial value. pv: which, per face.
+    unsigned pv[2] = {0, 0};
+    float mv[2][5][4];
+    if (k.perVertexMaterial) {
+      for (int f = 0; f < faces; ++f) {
+        pv[f] = tracked[f] | varyingMat[f];
+        for (int prop = 0; prop < 5; ++prop) {
+          const unsigned bit = 1u << prop;
+          if (tracked[f] & bit) {
+            for (int c = 0; c < 4; ++c) mv[f][prop][c] = vc[c];
+          } else if (varyingMat[f] & bit) {
+            for (int c = 0; c < 4; ++c) mv[f][prop][c] = in.mat[2 * prop + f][c][v];
+          }
+        }
+      }
+    }
+
     // Scene colour per face (get_scenecolor): a constant, or lm_ambient*a_cm + e_cm per vertex
-    // when colour material feeds the ambient, diffuse or emission.
+    // when the ambient, diffuse or emission comes from the vertex.
     float col[2][3], alpha[2], colS[2][3] = {{0, 0, 0}, {0, 0, 0}};
     for (int f = 0; f < faces; ++f) {
-      const unsigned t = k.tracked ? tracked[f] : 0u;
+      const unsigned t = pv[f];
       if (t & (kMatAmbient | kMatDiffuse | kMatEmission)) {
-        const float* amb = (t & kMatAmbient) ? vc : ds.materialAmbient[f];
-        const float* emi = (t & kMatEmission) ? vc : ds.emission[f];
+        const float* amb = (t & kMatAmbient) ? mv[f][0] : ds.materialAmbient[f];
+        const float* emi = (t & kMatEmission) ? mv[f][3] : ds.emission[f];
         for (int c = 0; c < 3; ++c) col[f][c] = mesa::mad(ds.lightModelAmbient[c], amb[c], emi[c]);
-        alpha[f] = (t & kMatDiffuse) ? vc[3] : ds.sceneColor[f][3];
+        alpha[f] = (t & kMatDiffuse) ? mv[f][1][3] : ds.sceneColor[f][3];
       } else {
         for (int c = 0; c < 3; ++c) col[f][c] = ds.sceneColor[f][c];
         alpha[f] = ds.sceneColor[f][3];
@@ -148,18 +169,19 @@ template <bool Fma, class K>
         // The back face lights the negated normal: dots = -(n.VP, n.h), the back shininess.
         const float dx = f ? -nL : nL;
         const float dy = f ? -nH : nH;
-        const unsigned t = k.tracked ? tracked[f] : 0u;
+        const unsigned t = pv[f];
         float amb[3], dif[3], spe[3];
         for (int c = 0; c < 3; ++c) {
-          amb[c] = (t & kMatAmbient) ? L.ambient[c] * vc[c] : L.prodAmbient[f][c];
-          dif[c] = (t & kMatDiffuse) ? L.diffuse[c] * vc[c] : L.prodDiffuse[f][c];
-          spe[c] = (t & kMatSpecular) ? L.specular[c] * vc[c] : L.prodSpecular[f][c];
+          amb[c] = (t & kMatAmbient) ? L.ambient[c] * mv[f][0][c] : L.prodAmbient[f][c];
+          dif[c] = (t & kMatDiffuse) ? L.diffuse[c] * mv[f][1][c] : L.prodDiffuse[f][c];
+          spe[c] = (t & kMatSpecular) ? L.specular[c] * mv[f][2][c] : L.prodSpecular[f][c];
         }
+        const float shininess = (t & kMatShininess) ? mv[f][4][0] : ds.shininess[f];
         float lx, ly, lz;
         if (hasAtt) {
           // Real LIT even with shininess 0: the exponent is then n.VP itself (a Mesa quirk:
           // dots are all n.VP when material_shininess_is_zero).
-          const float shin = k.shininessZero ? dx : ds.shininess[f];
+          const float shin = k.shininessZero ? dx : shininess;
           lx = att;
           ly = max0(dx) * att;
           lz = litSpecular<Fma>(dx, dy, shin) * att;
@@ -171,7 +193,7 @@ template <bool Fma, class K>
             lz = 0.0f < dx ? 1.0f : 0.0f;
           } else {
             ly = max0(dx);
-            lz = litSpecular<Fma>(dx, dy, ds.shininess[f]);
+            lz = litSpecular<Fma>(dx, dy, shininess);
           }
           for (int c = 0; c < 3; ++c) col[f][c] = amb[c] + col[f][c];
         }
@@ -228,7 +250,7 @@ constexpr auto kKernels = kernelTable(std::make_integer_sequence<int, 32>{});
 void lightVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
   const RuntimeKey k(ds.key);
   const int bits = (k.twoSide ? 1 : 0) | (k.separate ? 2 : 0) | (k.localViewer ? 4 : 0) |
-                   (k.shininessZero ? 8 : 0) | (k.tracked ? 16 : 0);
+                   (k.shininessZero ? 8 : 0) | (k.perVertexMaterial ? 16 : 0);
   kKernels[mesa::hostHasFma() ? 1 : 0][bits](ds, in, out);
 }
 

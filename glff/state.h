@@ -62,13 +62,29 @@ struct LightModel {
   GLenum colorControl = GL_SINGLE_COLOR;
 };
 
-// Which material attributes track the current colour (glColorMaterial), per face.
+// Material properties of one face, as bit masks (colour-material tracking, per-vertex materials).
 enum MaterialBit : unsigned {
   kMatAmbient = 1,
   kMatDiffuse = 2,
   kMatSpecular = 4,
   kMatEmission = 8,
+  kMatShininess = 16,
 };
+
+// The vertex attributes a draw can give per vertex (Mesa's vertex format: which attributes the
+// vertex buffer holds; the others are constants from the current state). Material attribute i in
+// Mesa's MAT_ATTRIB order (2 * property + face, properties ambient, diffuse, specular, emission,
+// shininess) is bit kAttribMaterial0 << i.
+enum VertexAttribBit : unsigned {
+  kAttribNormal = 1u << 0,
+  kAttribColor = 1u << 1,
+  kAttribSecondary = 1u << 2,
+  kAttribEdge = 1u << 3,
+  kAttribMaterial0 = 1u << 4,
+  kAttribPosition = 1u << 31,  // a glVertex since the format was reset
+};
+constexpr int kMaterialAttribs = 10;
+constexpr unsigned kAttribMaterials = ((1u << kMaterialAttribs) - 1) * kAttribMaterial0;
 
 struct Lighting {
   bool enabled = false;
@@ -155,6 +171,12 @@ struct VertexBatch {
   std::vector<float> r, g, b, a;     // primary colour
   std::vector<float> sr, sg, sb;     // secondary colour
   std::vector<uint8_t> edge;         // edge flag
+  // Per-vertex material attributes (glMaterial between vertices), for the material bits of
+  // `varying`; [attribute][component][vertex].
+  std::array<std::array<std::vector<float>, 4>, kMaterialAttribs> mat;
+  // VertexAttribBit: what the draw gives per vertex. The lighting stage reads colour material
+  // from the vertex colour only when it is per vertex (ffvertex_prog set_material_flags).
+  unsigned varying = 0;
   std::vector<Primitive> prims;
   uint32_t size() const { return static_cast<uint32_t>(x.size()); }
   void clear();

@@ -26,7 +26,8 @@ std::string LightingKey::to_string() const {
   s << "lighting=" << enabled << " lights=" << lightCount << " space=" << (eyeSpace ? "eye" : "object")
     << " localViewer=" << localViewer << " twoSide=" << twoSide << " separateSpecular=" << separateSpecular
     << " shininessZero=" << shininessZero << " normalize=" << normalize << " rescale=" << rescale
-    << " tracked=" << tracked[0] << "/" << tracked[1];
+    << " tracked=" << tracked[0] << "/" << tracked[1] << " perVertexMaterial=" << varyingMat[0] << "/"
+    << varyingMat[1];
   return s.str();
 }
 
@@ -93,11 +94,20 @@ void validate(ContextImpl& ctx, DerivedState& out) {
   key.eyeSpace = needVertices || !mv.isLengthPreserving();
   key.normalize = L.normalize;
   key.rescale = L.rescaleNormal;
-  key.tracked = L.trackedMask();
+  // set_material_flags (ffvertex_prog.c): colour material reads the vertex colour only when the
+  // colour is per vertex; otherwise the material state, which glColor has already updated.
+  const unsigned varying = ctx.batch.varying;
+  if (varying & kAttribColor) key.tracked = L.trackedMask();
+  for (int f = 0; f < 2; ++f)
+    for (int prop = 0; prop < 5; ++prop)
+      if (varying & (kAttribMaterial0 << (2 * prop + f))) key.varyingMat[f] |= 1u << prop;
   out.colorSum = key.separateSpecular;
 
-  // ffvertex_prog check_active_shininess: shininess 0 on the faces in use and not per vertex.
-  key.shininessZero = L.material[0].shininess == 0.0f && (!key.twoSide || L.material[1].shininess == 0.0f);
+  // check_active_shininess: shininess 0 on the faces in use and not per vertex.
+  auto activeShininess = [&](int f) {
+    return (key.varyingMat[f] & kMatShininess) != 0 || L.material[f].shininess != 0.0f;
+  };
+  key.shininessZero = !activeShininess(0) && (!key.twoSide || !activeShininess(1));
 
   // STATE_NORMAL_SCALE (light.c update_modelview_scale).
   out.normalScale = modelViewInvScale(mv, key.eyeSpace);

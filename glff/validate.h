@@ -22,7 +22,10 @@ struct LightingKey {
   bool normalize = false;
   bool rescale = false;
   bool needVertexPosition = false;  // positional lights or local viewer
-  std::array<unsigned, 2> tracked{0, 0};  // colour-material attributes per face
+  // Material properties (MaterialBit) per face that vary per vertex: from the vertex colour
+  // (colour material, only when the colour is per vertex) or from glMaterial between vertices.
+  std::array<unsigned, 2> tracked{0, 0};
+  std::array<unsigned, 2> varyingMat{0, 0};
   int lightCount = 0;
   std::string to_string() const;
 };

@@ -286,6 +286,12 @@ TEST(Lighting, SpecialisedKernelsMatchTheGeneralPathBitForBit) {
         for (auto* v : {&b.x, &b.y, &b.z, &b.nx, &b.ny, &b.nz, &b.r, &b.g, &b.b, &b.a}) v->push_back(u(rng));
         b.w.push_back(1.0f);
       }
+      // Materials given per vertex (glMaterial calls of randomState that no draw has flushed).
+      b.varying = c.batch.varying;
+      for (int m = 0; m < kMaterialAttribs; ++m)
+        if (b.varying & (kAttribMaterial0 << m))
+          for (auto& ch : b.mat[m])
+            for (int i = 0; i < 64; ++i) ch.push_back(m >= 8 ? 128 * std::fabs(u(rng)) / 2 : u(rng));
       VertexOutputs fast, general;
       fast.resize(b.size(), true);
       general.resize(b.size(), true);
