@@ -874,6 +874,140 @@ int main(int argc, char** argv) {
         r.err("swap");
       });
     }
+  // --- 10b. Fog, polygon offset and hint state: every call form, its errors, all queries, the
+  //          attribute groups; fog coordinate arrays drawn (DrawArrays, DrawElements, ArrayElement) ---
+  {
+    const GLenum fogQueries[] = {GL_FOG, GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, GL_FOG_INDEX,
+                                 GL_FOG_COLOR, GL_FOG_COORDINATE_SOURCE, GL_FOG_DISTANCE_MODE_NV,
+                                 GL_CURRENT_FOG_COORDINATE, GL_FOG_HINT, GL_PERSPECTIVE_CORRECTION_HINT,
+                                 GL_POINT_SMOOTH_HINT, GL_LINE_SMOOTH_HINT, GL_POLYGON_SMOOTH_HINT,
+                                 GL_GENERATE_MIPMAP_HINT, GL_TEXTURE_COMPRESSION_HINT, GL_POLYGON_OFFSET_FACTOR,
+                                 GL_POLYGON_OFFSET_UNITS, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE,
+                                 GL_POLYGON_OFFSET_POINT};
+    for (const Setup& st : {s8, sf})
+      R.run("fog, offset and hint state", st, [&](auto& gl, auto& r) {
+        auto all = [&](const char* what) {
+          r.err(what);
+          for (GLenum e : fogQueries) r.get(e);
+        };
+        all("defaults");
+        gl.Fogf(GL_FOG_MODE, static_cast<GLfloat>(GL_LINEAR));
+        all("Fogf mode");
+        gl.Fogi(GL_FOG_MODE, 0x1234);
+        r.err("Fogi bad mode");
+        gl.Fogf(GL_FOG_MODE, 1e20f);
+        r.err("Fogf huge mode");
+        gl.Fogf(GL_FOG_DENSITY, -1.0f);
+        r.err("negative density");
+        gl.Fogf(GL_FOG_DENSITY, 0.0f);
+        r.err("zero density");
+        const GLfloat wild[4] = {2.0f, -1.0f, 0.25f, 0.75f};
+        gl.Fogfv(GL_FOG_COLOR, wild);
+        all("Fogfv colour");
+        const GLint ic[4] = {2147483647, 1073741823, -5, 123456789};
+        gl.Fogiv(GL_FOG_COLOR, ic);
+        all("Fogiv colour");
+        gl.Fogf(GL_FOG_COLOR, 0.5f);
+        all("Fogf colour");
+        gl.Fogi(GL_FOG_START, 3);
+        const GLint end[1] = {-7};
+        gl.Fogiv(GL_FOG_END, end);
+        const GLfloat index[1] = {2.5f};
+        gl.Fogfv(GL_FOG_INDEX, index);
+        gl.Fogi(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE);
+        gl.Fogi(GL_FOG_DISTANCE_MODE_NV, GL_EYE_RADIAL_NV);
+        all("scalars");
+        gl.Fogi(GL_FOG_COORDINATE_SOURCE, GL_FOG);
+        r.err("bad source");
+        gl.Fogi(GL_FOG_DISTANCE_MODE_NV, GL_EYE_LINEAR);
+        r.err("bad distance mode");
+        gl.Fogf(GL_FOG_BIT, 1.0f);
+        r.err("bad pname f");
+        gl.Fogiv(GL_LIGHTING, ic);
+        r.err("bad pname iv");
+        gl.Begin(GL_POINTS);
+        gl.Fogf(GL_FOG_START, 1.0f);
+        gl.PolygonOffset(1.0f, 1.0f);
+        gl.Hint(GL_FOG_HINT, GL_NICEST);
+        gl.FogCoordf(-3.5f);
+        gl.End();
+        all("inside Begin/End");
+        gl.FogCoordd(2.25);
+        const GLfloat fc[1] = {7.0f};
+        gl.FogCoordfv(fc);
+        all("FogCoord");
+        gl.Hint(GL_FOG_HINT, GL_FASTEST);
+        gl.Hint(GL_GENERATE_MIPMAP_HINT, GL_NICEST);
+        gl.Hint(GL_TEXTURE_COMPRESSION_HINT, GL_NICEST);
+        gl.Hint(GL_FOG_HINT, GL_FOG);
+        r.err("bad hint mode");
+        gl.Hint(GL_FOG, GL_NICEST);
+        r.err("bad hint target");
+        gl.PolygonOffset(-1.5f, 2.5f);
+        gl.Enable(GL_POLYGON_OFFSET_LINE);
+        gl.Enable(GL_FOG);
+        all("offset and enables");
+        gl.PushAttrib(GL_FOG_BIT | GL_HINT_BIT | GL_POLYGON_BIT);
+        gl.Disable(GL_FOG);
+        gl.Fogi(GL_FOG_MODE, GL_EXP2);
+        gl.Fogf(GL_FOG_DENSITY, 0.75f);
+        gl.Fogf(GL_FOG_START, -1.0f);
+        gl.Fogf(GL_FOG_COLOR, 0.125f);
+        gl.Fogi(GL_FOG_COORDINATE_SOURCE, GL_FRAGMENT_DEPTH);
+        gl.Fogi(GL_FOG_DISTANCE_MODE_NV, GL_EYE_PLANE);
+        gl.Hint(GL_FOG_HINT, GL_DONT_CARE);
+        gl.Hint(GL_GENERATE_MIPMAP_HINT, GL_FASTEST);
+        gl.PolygonOffset(3.0f, 4.0f);
+        gl.Disable(GL_POLYGON_OFFSET_LINE);
+        gl.Enable(GL_POLYGON_OFFSET_POINT);
+        all("before pop");
+        gl.PopAttrib();
+        all("after pop");
+        gl.PushAttrib(GL_ENABLE_BIT);
+        gl.Disable(GL_FOG);
+        gl.Enable(GL_POLYGON_OFFSET_FILL);
+        gl.PopAttrib();
+        all("after enable pop");
+      });
+    // Fog coordinate arrays: types, strides, and the three array paths.
+    std::mt19937 rng(10);
+    for (GLenum ft : {GL_FLOAT, GL_DOUBLE})
+      for (int fpad : {0, 4})
+        for (int path = 0; path < 3; ++path) {
+          const Mesh m = randomMesh(rng, 30, 64, 64);
+          std::vector<double> fog(m.n);
+          for (double& f : fog) f = std::uniform_real_distribution<double>(-12, 12)(rng);
+          for (const Setup& st : {s8, sf})
+            R.run("fog coordinate array " + std::to_string(ft) + "+" + std::to_string(fpad) + " path " +
+                      std::to_string(path),
+                  st, [&](auto& gl, auto& r) {
+                    ArraysSpec spec;
+                    Arrays a = makeArrays(m, spec);
+                    Blob fb;
+                    const int fs = typeSize(ft) + fpad;
+                    for (int i = 0; i < m.n; ++i) put(fb, ft, fs, i, 0, fog[i], false);
+                    ortho(gl, 64, 64);
+                    bindArrays(gl, a, spec);
+                    gl.EnableClientState(GL_FOG_COORD_ARRAY);
+                    gl.FogCoordPointer(ft, fpad ? fs : 0, fb.data());
+                    gl.Enable(GL_FOG);
+                    gl.Fogi(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE);
+                    gl.Fogi(GL_FOG_MODE, GL_LINEAR);
+                    gl.Fogf(GL_FOG_END, 10.0f);
+                    gl.Fogf(GL_FOG_COLOR, 0.9f);
+                    const GLushort idx[] = {0, 5, 9, 1, 2, 7, 3, 4, 8, 10, 11, 12};
+                    if (path == 0) gl.DrawArrays(GL_TRIANGLES, 0, 30);
+                    if (path == 1) gl.DrawElements(GL_TRIANGLES, 12, GL_UNSIGNED_SHORT, idx);
+                    if (path == 2) {
+                      gl.Begin(GL_TRIANGLES);
+                      for (int i = 0; i < 30; ++i) gl.ArrayElement(i);
+                      gl.End();
+                    }
+                    r.err("draw");
+                    r.get(GL_CURRENT_FOG_COORDINATE);
+                  });
+        }
+  }
   // --- 11. glGet*: every GL 1.x enum as a pname, after some state changes ---
   std::set<GLenum> untracked;
   // Which pnames Mesa answers but glff does not: run the enum loop once more, comparing errors only.
@@ -942,6 +1076,18 @@ int main(int argc, char** argv) {
       gl.PushClientAttrib(GL_CLIENT_VERTEX_ARRAY_BIT);
       gl.PixelStorei(GL_UNPACK_ALIGNMENT, 2);
       gl.PixelStorei(GL_PACK_SKIP_ROWS, 3);
+      gl.Fogi(GL_FOG_MODE, GL_EXP2);
+      gl.Fogf(GL_FOG_DENSITY, 0.3f);
+      gl.Fogf(GL_FOG_START, -2.5f);
+      gl.Fogf(GL_FOG_END, 1e9f);
+      const GLfloat fogColor[] = {0.1f, 1.5f, -0.2f, 0.6f};
+      gl.Fogfv(GL_FOG_COLOR, fogColor);
+      gl.Enable(GL_FOG);
+      gl.FogCoordf(-6.5f);
+      gl.Hint(GL_FOG_HINT, GL_NICEST);
+      gl.Hint(GL_LINE_SMOOTH_HINT, GL_FASTEST);
+      gl.PolygonOffset(2.75f, -1e6f);
+      gl.Enable(GL_POLYGON_OFFSET_FILL);
       r.err("setup");
       for (GLenum e : allEnums())
         if (!untracked.count(e)) r.get(e);

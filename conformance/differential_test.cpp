@@ -44,12 +44,38 @@ class Generator {
   bool open_ = false;  // a glBegin of the sequence is still open
 
   Call any() {
-    switch (pick(26)) {
+    switch (pick(30)) {
       case 24: {
         static const GLbitfield masks[] = {GL_LIGHTING_BIT, GL_ENABLE_BIT, GL_ALL_ATTRIB_BITS, GL_POLYGON_BIT | GL_DEPTH_BUFFER_BIT,
-                                           GL_TRANSFORM_BIT | GL_VIEWPORT_BIT, GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT};
-        const GLbitfield m = masks[pick(6)];
+                                           GL_TRANSFORM_BIT | GL_VIEWPORT_BIT, GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT,
+                                           GL_FOG_BIT | GL_HINT_BIT};
+        const GLbitfield m = masks[pick(7)];
         return CALL("PushAttrib", gl.PushAttrib(m));
+      }
+      case 26: {
+        static const GLenum pnames[] = {GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, GL_FOG_INDEX,
+                                        GL_FOG_COORDINATE_SOURCE, GL_FOG_COLOR, GL_FOG_BIT};
+        static const GLint enums[] = {GL_LINEAR, GL_EXP, GL_EXP2, GL_FOG_COORDINATE, GL_FRAGMENT_DEPTH, GL_LINE, 3};
+        const GLenum p = pnames[pick(8)];
+        const GLint e = enums[pick(7)];
+        const float v = pick(3) == 0 ? -val() : 4.0f * val();
+        if (pick(2)) return CALL("Fogi", gl.Fogi(p, e));
+        return CALL("Fogf", gl.Fogf(p, p == GL_FOG_MODE || p == GL_FOG_COORDINATE_SOURCE ? static_cast<float>(e) : v));
+      }
+      case 27: {
+        const float v[4] = {val() + 0.5f, val() + 0.5f, val() + 0.5f, val()};
+        return CALL("Fogfv colour", gl.Fogfv(GL_FOG_COLOR, v));
+      }
+      case 28: {
+        const float f = 3.0f * val(), u = pick(3) == 0 ? 0.0f : 1000.0f * val();
+        return CALL("PolygonOffset", gl.PolygonOffset(f, u));
+      }
+      case 29: {
+        const float f = 3.0f * val();
+        if (pick(2)) return CALL("FogCoordf", gl.FogCoordf(f));
+        const GLenum t = std::array<GLenum, 3>{GL_FOG_HINT, GL_LINE_SMOOTH_HINT, GL_FOG}[pick(3)];
+        const GLenum m = std::array<GLenum, 4>{GL_NICEST, GL_FASTEST, GL_DONT_CARE, GL_FOG}[pick(4)];
+        return CALL("Hint", gl.Hint(t, m));
       }
       case 25: return CALL("PopAttrib", gl.PopAttrib());
       case 0: {
@@ -154,7 +180,8 @@ class Generator {
   float val() { return std::uniform_real_distribution<float>(-1, 1)(rng_); }
   GLenum cap() {
     static const GLenum caps[] = {GL_LIGHTING, GL_LIGHT0, GL_LIGHT1, GL_COLOR_MATERIAL, GL_NORMALIZE,
-                                  GL_RESCALE_NORMAL, GL_CULL_FACE, GL_DEPTH_TEST, 0x1234, GL_LIGHT0 + 8};
+                                  GL_RESCALE_NORMAL, GL_CULL_FACE, GL_DEPTH_TEST, 0x1234, GL_LIGHT0 + 8,
+                                  GL_FOG, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT};
     return caps[pick(sizeof caps / sizeof caps[0])];
   }
   GLenum light() { return pick(10) == 0 ? GL_LIGHT0 + 8 : GL_LIGHT0 + pick(8); }

@@ -189,6 +189,7 @@ struct DrawSource {
   const ClientArray* color = nullptr;
   const ClientArray* secondary = nullptr;
   const ClientArray* edge = nullptr;
+  const ClientArray* fog = nullptr;
 };
 
 // False when the draw must not read anything: an enabled array glff cannot read safely (null
@@ -201,7 +202,8 @@ bool drawSource(ContextImpl& c, DrawSource& s) {
   if (A[kColorArray].enabled) s.color = &A[kColorArray];
   if (A[kSecondaryColorArray].enabled) s.secondary = &A[kSecondaryColorArray];
   if (A[kEdgeFlagArray].enabled) s.edge = &A[kEdgeFlagArray];
-  for (const ClientArray* a : {s.vertex, s.normal, s.color, s.secondary, s.edge}) {
+  if (A[kFogCoordArray].enabled) s.fog = &A[kFogCoordArray];
+  for (const ClientArray* a : {s.vertex, s.normal, s.color, s.secondary, s.edge, s.fog}) {
     if (a && !readable(*a)) {
       warnUnimplemented(a->pointer ? "array draws with a negative stride (drawn as nothing)"
                                    : "array draws from a null client pointer (drawn as nothing)");
@@ -211,10 +213,17 @@ bool drawSource(ContextImpl& c, DrawSource& s) {
   return true;
 }
 
+// Opens an array draw; its enabled arrays are what varies per vertex.
+void beginArrayDraw(ContextImpl& c, GLenum mode, bool indexed, const DrawSource& s) {
+  beginDraw(c, mode, indexed);
+  c.perVertexAttribs = (s.color ? kAttrColor : 0u) | (s.normal ? kAttrNormal : 0u) |
+                       (s.secondary ? kAttrSecondary : 0u) | (s.edge ? kAttrEdge : 0u) | (s.fog ? kAttrFog : 0u);
+}
+
 // `outside`: llvmpipe's vertex fetch returns zeros out of bounds (draw_llvm.c fetch_vector), which is
 // what the vertices before element 0 of a glDrawArrays with a negative first vertex get.
 void emitVertex(ContextImpl& c, const DrawSource& s, int64_t i, bool outside = false) {
-  float pos[4] = {0, 0, 0, 1}, nrm[4] = {}, col[4] = {}, sec[4] = {};
+  float pos[4] = {0, 0, 0, 1}, nrm[4] = {}, col[4] = {}, sec[4] = {}, fog[4] = {};
   if (outside) {
     if (s.vertex) pos[3] = 0.0f;
   } else {
@@ -222,11 +231,12 @@ void emitVertex(ContextImpl& c, const DrawSource& s, int64_t i, bool outside = f
     if (s.normal) fetchDraw(*s.normal, i, true, nrm);
     if (s.color) fetchDraw(*s.color, i, true, col);
     if (s.secondary) fetchDraw(*s.secondary, i, true, sec);
+    if (s.fog) fetchDraw(*s.fog, i, false, fog);
   }
   bool edge = c.current.edgeFlag;
   if (s.edge) edge = !outside && *(static_cast<const uint8_t*>(s.edge->pointer) + i * s.edge->effectiveStride()) != 0;
   appendVertex(c, pos, s.normal ? nrm : c.current.normal.data(), s.color ? col : c.current.color.data(),
-               s.secondary ? sec : c.current.secondaryColor.data(), edge);
+               s.secondary ? sec : c.current.secondaryColor.data(), s.fog ? fog[0] : c.current.fogCoord, edge);
 }
 
 // Mesa's valid_prim_mode for a compatibility context without geometry or tessellation shaders:
@@ -264,7 +274,7 @@ void drawIndexed(ContextImpl& c, GLenum mode, GLsizei count, GLenum type, const 
   }
   if (tooMany(count)) return;
   warnPrimitiveRestart(c);
-  beginDraw(c, mode, true);
+  beginArrayDraw(c, mode, true, s);
   const uint8_t* ip = static_cast<const uint8_t*>(indices);
   for (GLsizei k = 0; k < count; ++k) {
     int64_t i;
@@ -343,7 +353,6 @@ const char* capName(GLenum cap) {
   switch (cap) {
     case GL_TEXTURE_COORD_ARRAY: return "GL_TEXTURE_COORD_ARRAY (texturing)";
     case GL_INDEX_ARRAY: return "GL_INDEX_ARRAY (colour-index mode)";
-    case GL_FOG_COORD_ARRAY: return "GL_FOG_COORD_ARRAY (fog)";
     default: return nullptr;
   }
 }
@@ -549,7 +558,7 @@ void Context::ArrayElement(GLint i) {
   ContextImpl& c = *impl_;
   auto& A = c.arrays.a;
   if (i < 0) return;  // Mesa would read before the arrays
-  for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kEdgeFlagArray, kVertexArray}) {
+  for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kFogCoordArray, kEdgeFlagArray, kVertexArray}) {
     if (A[k].enabled && !readable(A[k])) {
       warnUnimplemented(A[k].pointer ? "glArrayElement with a negative stride (ignored)"
                                      : "glArrayElement from a null client pointer (ignored)");
@@ -562,6 +571,7 @@ void Context::ArrayElement(GLint i) {
     Color4f(v[0], v[1], v[2], A[kColorArray].size == 3 ? 1.0f : v[3]);
   if (A[kSecondaryColorArray].enabled && fetchElement(A[kSecondaryColorArray], i, true, v))
     SecondaryColor3f(v[0], v[1], v[2]);
+  if (A[kFogCoordArray].enabled && fetchElement(A[kFogCoordArray], i, false, v)) FogCoordf(v[0]);
   if (A[kEdgeFlagArray].enabled) {
     const uint8_t* p = static_cast<const uint8_t*>(A[kEdgeFlagArray].pointer) + i * A[kEdgeFlagArray].effectiveStride();
     EdgeFlag(*p ? GL_TRUE : GL_FALSE);
@@ -595,7 +605,7 @@ void Context::DrawArrays(GLenum mode, GLint first, GLsizei count) {
   // A negative first vertex: the vertices before element 0 read 0 from every enabled array
   // (out-of-bounds fetches), the others read normally (checked against OSMesa).
   warnPrimitiveRestart(c);
-  beginDraw(c, mode, false);
+  beginArrayDraw(c, mode, false, s);
   for (int64_t i = first; i < int64_t(first) + count; ++i) emitVertex(c, s, i, i < 0);
   endDraw(c);
 }

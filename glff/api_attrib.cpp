@@ -12,7 +12,8 @@ constexpr size_t kMaxAttribDepth = 16;
 Enables enablesOf(const ContextImpl& c) {
   Enables e{c.lighting.enabled, c.lighting.colorMaterialEnabled, c.lighting.normalize, c.lighting.rescaleNormal,
             c.polygon.cullEnabled, c.depth.test, c.scissor.enabled, c.dither, c.colorOps.blend,
-            c.colorOps.alphaTest, {}, c.storedCaps};
+            c.colorOps.alphaTest, c.fog.enabled, c.polygon.offsetFill, c.polygon.offsetLine,
+            c.polygon.offsetPoint, {}, c.storedCaps};
   for (int i = 0; i < kMaxLights; ++i) e.lights[i] = c.lighting.lights[i].enabled;
   return e;
 }
@@ -32,6 +33,10 @@ void restoreEnables(ContextImpl& c, const Enables& e) {
   c.dither = e.dither;
   c.colorOps.blend = e.blend;
   c.colorOps.alphaTest = e.alphaTest;
+  c.fog.enabled = e.fog;
+  c.polygon.offsetFill = e.offsetFill;
+  c.polygon.offsetLine = e.offsetLine;
+  c.polygon.offsetPoint = e.offsetPoint;
   // Mesa 22.3 saves the per-light enables in the enable group but pop_enable_group never restores
   // them (attrib.c); the lighting group does.
   c.storedCaps = e.stored;
@@ -47,7 +52,7 @@ void Context::PushAttrib(GLbitfield mask) {
   if (mask & (GL_LIGHTING_BIT | GL_CURRENT_BIT)) c.materialPending = false;  // FLUSH_CURRENT (attrib.c)
   stack.push_back(AttribFrame{mask, c.current, enablesOf(c), c.lighting, c.matrixMode, c.lighting.normalize,
                         c.lighting.rescaleNormal, c.polygon, c.depth, c.colorOps, c.clearColor, c.dither,
-                        c.viewport, c.scissor, c.pointSize, c.lineWidth});
+                        c.viewport, c.scissor, c.pointSize, c.lineWidth, c.fog, c.hints});
 }
 
 void Context::PopAttrib() {
@@ -80,6 +85,20 @@ void Context::PopAttrib() {
     c.matrixMode = s.matrixMode;
     c.lighting.normalize = s.normalize;
     c.lighting.rescaleNormal = s.rescale;
+  }
+  if (m & GL_FOG_BIT) {
+    // Mesa pops the fog group through glFog for the enable, colour, density, start, end, index and
+    // mode; the coordinate source and the distance mode stay as they are (attrib.c).
+    const GLenum source = c.fog.coordSource, distance = c.fog.distanceMode;
+    c.fog = s.fog;
+    c.fog.coordSource = source;
+    c.fog.distanceMode = distance;
+  }
+  if (m & GL_HINT_BIT) {
+    // Every hint but GL_GENERATE_MIPMAP_HINT comes back (attrib.c).
+    const GLenum mipmap = c.hints.generateMipmap;
+    c.hints = s.hints;
+    c.hints.generateMipmap = mipmap;
   }
   if (m & GL_POLYGON_BIT) c.polygon = s.polygon;
   if (m & GL_DEPTH_BUFFER_BIT) c.depth = s.depth;

@@ -34,15 +34,11 @@ const std::map<GLenum, const char*>& storedOnlyCaps() {
       {GL_CLIP_PLANE5, "GL_CLIP_PLANE5"},
       {GL_COLOR_LOGIC_OP, "GL_COLOR_LOGIC_OP"},
       {GL_COLOR_SUM, "GL_COLOR_SUM"},
-      {GL_FOG, "GL_FOG"},
       {GL_INDEX_LOGIC_OP, "GL_INDEX_LOGIC_OP"},
       {GL_LINE_SMOOTH, "GL_LINE_SMOOTH"},
       {GL_LINE_STIPPLE, "GL_LINE_STIPPLE"},
       {GL_MULTISAMPLE, "GL_MULTISAMPLE"},
       {GL_POINT_SMOOTH, "GL_POINT_SMOOTH"},
-      {GL_POLYGON_OFFSET_FILL, "GL_POLYGON_OFFSET_FILL"},
-      {GL_POLYGON_OFFSET_LINE, "GL_POLYGON_OFFSET_LINE"},
-      {GL_POLYGON_OFFSET_POINT, "GL_POLYGON_OFFSET_POINT"},
       {GL_POLYGON_SMOOTH, "GL_POLYGON_SMOOTH"},
       {GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"},
       {GL_SAMPLE_ALPHA_TO_COVERAGE, "GL_SAMPLE_ALPHA_TO_COVERAGE"},
@@ -78,6 +74,10 @@ bool* capability(ContextImpl& c, GLenum cap) {
     case GL_DITHER: return &c.dither;
     case GL_BLEND: return &c.colorOps.blend;
     case GL_ALPHA_TEST: return &c.colorOps.alphaTest;
+    case GL_FOG: return &c.fog.enabled;
+    case GL_POLYGON_OFFSET_FILL: return &c.polygon.offsetFill;
+    case GL_POLYGON_OFFSET_LINE: return &c.polygon.offsetLine;
+    case GL_POLYGON_OFFSET_POINT: return &c.polygon.offsetPoint;
   }
   if (storedOnlyCaps().count(cap)) return &c.storedCaps[cap];
   return nullptr;
@@ -254,19 +254,6 @@ void materialfv(ContextImpl& c, GLenum face, GLenum pname, const GLfloat* params
     if (b & kMatSpecular) std::copy(params, params + 4, m.specular.begin());
     if (b & kMatEmission) std::copy(params, params + 4, m.emission.begin());
   }
-}
-
-// A setter's common shape: Mesa returns early when the value does not change, and flushes pending
-// vertices (FLUSH_VERTICES) before it does.
-template <class T>
-void setState(ContextImpl& c, T& field, T value) {
-  if (field == value) return;
-  c.flushVertices();
-  field = value;
-}
-
-bool oneOf(GLenum v, std::initializer_list<GLenum> allowed) {
-  return std::find(allowed.begin(), allowed.end(), v) != allowed.end();
 }
 
 bool isColorParam(GLenum pname) {
@@ -600,21 +587,18 @@ void Context::LineWidth(GLfloat width) {
 void Context::Hint(GLenum target, GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  if (mode != GL_FASTEST && mode != GL_NICEST && mode != GL_DONT_CARE) {
-    c.setError(GL_INVALID_ENUM);
-    return;
-  }
+  // _mesa_Hint checks the mode before the target.
+  if (!oneOf(mode, {GL_FASTEST, GL_NICEST, GL_DONT_CARE})) return c.setError(GL_INVALID_ENUM);
+  Hints& h = c.hints;
   switch (target) {
-    case GL_PERSPECTIVE_CORRECTION_HINT:  // ignored by llvmpipe as well
-    case GL_POINT_SMOOTH_HINT:
-    case GL_LINE_SMOOTH_HINT:
-    case GL_POLYGON_SMOOTH_HINT:
-    case GL_FOG_HINT:
-    case GL_GENERATE_MIPMAP_HINT:
-    case GL_TEXTURE_COMPRESSION_HINT:
-      return;
-    default:
-      c.setError(GL_INVALID_ENUM);
+    case GL_PERSPECTIVE_CORRECTION_HINT: return setState(c, h.perspectiveCorrection, mode);
+    case GL_POINT_SMOOTH_HINT: return setState(c, h.pointSmooth, mode);
+    case GL_LINE_SMOOTH_HINT: return setState(c, h.lineSmooth, mode);
+    case GL_POLYGON_SMOOTH_HINT: return setState(c, h.polygonSmooth, mode);
+    case GL_FOG_HINT: return setState(c, h.fog, mode);
+    case GL_GENERATE_MIPMAP_HINT: return setState(c, h.generateMipmap, mode);
+    case GL_TEXTURE_COMPRESSION_HINT: return setState(c, h.textureCompression, mode);
+    default: c.setError(GL_INVALID_ENUM);
   }
 }
 
@@ -698,6 +682,17 @@ void Context::PolygonMode(GLenum face, GLenum mode) {
   c.flushVertices();
   if (face != GL_BACK) c.polygon.modeFront = mode;
   if (face != GL_FRONT) c.polygon.modeBack = mode;
+}
+
+// No error but between glBegin and glEnd; any float is accepted (_mesa_polygon_offset_clamp).
+void Context::PolygonOffset(GLfloat factor, GLfloat units) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  Polygon& p = c.polygon;
+  if (p.offsetFactor == factor && p.offsetUnits == units) return;
+  c.flushVertices();
+  p.offsetFactor = factor;
+  p.offsetUnits = units;
 }
 
 }  // namespace glff

@@ -9,8 +9,6 @@ namespace glff {
 
 namespace {
 
-enum AttribBit : unsigned { kAttrColor = 1, kAttrNormal = 2, kAttrSecondary = 4, kAttrEdge = 8 };
-
 using mesa::byteToFloat;
 using mesa::ubyteToFloat;
 using mesa::shortToFloat;
@@ -18,16 +16,24 @@ using mesa::ushortToFloat;
 using mesa::intToFloat;
 using mesa::uintToFloat;
 
-// An attribute call. Outside glBegin/glEnd, one that is not yet part of the pending vertices'
-// format makes Mesa flush them first (vbo_exec_wrap_upgrade_vertex); inside, it ends merging.
+// An attribute call joins the vertex format (vbo_exec_fixup_vertex). A new attribute makes Mesa
+// draw the pending vertices first (vbo_exec_wrap_upgrade_vertex): inside glBegin/glEnd that ends
+// merging; outside, after more than 8 vertices, the format starts again with the new attribute
+// alone ("isolate attributes received outside begin/end"), otherwise it keeps what it had.
 void noteAttrib(ContextImpl& c, unsigned bit) {
   if (c.perVertexAttribs & bit) return;
   if (c.insideBeginEnd) {
-    c.perVertexAttribs |= bit;
     c.mergeable = false;
-  } else if (c.batch.size() > 0) {
-    c.flushVertices();
+    c.mergeWithPrevious = false;
+  } else {
+    const uint32_t pending = c.batch.size();
+    c.drawPending();
+    if (pending > 8) {
+      c.perVertexAttribs = 0;
+      c.formatHasPosition = false;
+    }
   }
+  c.perVertexAttribs |= bit;
 }
 
 void setColor(ContextImpl& c, float r, float g, float b, float a) {
@@ -46,12 +52,18 @@ void setSecondary(ContextImpl& c, float r, float g, float b) {
   c.current.secondaryColor = {r, g, b, 1.0f};
 }
 
+void setFogCoord(ContextImpl& c, float f) {
+  noteAttrib(c, kAttrFog);
+  c.current.fogCoord = f;
+}
+
 void vertex(ContextImpl& c, float x, float y, float z, float w) {
   // Outside glBegin/glEnd a vertex only sets the current position (Mesa records no error).
   if (!c.insideBeginEnd) return;
+  c.formatHasPosition = true;
   const float pos[4] = {x, y, z, w};
   appendVertex(c, pos, c.current.normal.data(), c.current.color.data(), c.current.secondaryColor.data(),
-               c.current.edgeFlag);
+               c.current.fogCoord, c.current.edgeFlag);
 }
 
 // vbo_merge_draws: only these modes merge, and only after a complete last primitive.
@@ -69,7 +81,7 @@ bool canMerge(const Primitive& p, GLenum mode) {
 }  // namespace
 
 void appendVertex(ContextImpl& c, const float pos[4], const float normal[3], const float color[4],
-                  const float secondary[3], bool edgeFlag) {
+                  const float secondary[3], float fogCoord, bool edgeFlag) {
   VertexBatch& b = c.batch;
   b.x.push_back(pos[0]);
   b.y.push_back(pos[1]);
@@ -85,6 +97,7 @@ void appendVertex(ContextImpl& c, const float pos[4], const float normal[3], con
   b.sr.push_back(secondary[0]);
   b.sg.push_back(secondary[1]);
   b.sb.push_back(secondary[2]);
+  b.fog.push_back(fogCoord);
   b.edge.push_back(edgeFlag ? 1 : 0);
   b.prims.back().count++;
 }
@@ -110,11 +123,18 @@ void Context::Begin(GLenum mode) {
     c.setError(GL_INVALID_ENUM);
     return;
   }
+  // _mesa_Begin: a format of attributes without a position (all set outside glBegin/glEnd) starts
+  // again, so those attributes are constants to the draw.
+  if (c.perVertexAttribs != 0 && !c.formatHasPosition) {
+    c.perVertexAttribs = 0;
+    c.storedVertices = false;
+  }
   c.insideBeginEnd = true;
   c.beginMode = mode;
-  VertexBatch& b = c.batch;
-  if (c.mergeable && !b.prims.empty() && canMerge(b.prims.back(), mode)) return;
-  b.prims.push_back(Primitive{mode, b.size(), 0, false});
+  // Whether the previous primitive may still take this one in at glEnd: nothing flushed or changed
+  // the vertex format since it ended.
+  c.mergeWithPrevious = c.mergeable && !c.batch.prims.empty();
+  c.batch.prims.push_back(Primitive{mode, c.batch.size(), 0, false});
 }
 
 void Context::End() {
@@ -125,6 +145,20 @@ void Context::End() {
   }
   c.insideBeginEnd = false;
   c.mergeable = true;
+  // try_vbo_merge (vbo_exec_api.c): a 3-vertex strip or fan becomes GL_TRIANGLES and a 2-vertex
+  // line strip GL_LINES (vbo_try_prim_conversion), then the primitive joins the previous one if
+  // vbo_merge_draws allows it.
+  auto& prims = c.batch.prims;
+  Primitive& cur = prims.back();
+  if (cur.count > 0) c.storedVertices = true;
+  if ((cur.mode == GL_TRIANGLE_STRIP || cur.mode == GL_TRIANGLE_FAN) && cur.count == 3) cur.mode = GL_TRIANGLES;
+  if (cur.mode == GL_LINE_STRIP && cur.count == 2) cur.mode = GL_LINES;
+  if (c.mergeWithPrevious && canMerge(prims[prims.size() - 2], cur.mode)) {
+    prims[prims.size() - 2].count += cur.count;
+    prims.pop_back();
+  }
+  // vbo_exec's primitive list holds VBO_MAX_PRIM entries; a full list is drawn at once.
+  if (prims.size() == kVboMaxPrims) c.drawPending();
 }
 
 // --- glVertex ---
@@ -234,6 +268,12 @@ void Context::SecondaryColor3ub(GLubyte r, GLubyte g, GLubyte b) {
   setSecondary(*impl_, ubyteToFloat(r), ubyteToFloat(g), ubyteToFloat(b));
 }
 void Context::SecondaryColor3ubv(const GLubyte* v) { if (v) SecondaryColor3ub(v[0], v[1], v[2]); }
+
+// --- glFogCoord (GL 1.4): allowed between glBegin and glEnd like any vertex attribute ---
+void Context::FogCoordf(GLfloat f) { setFogCoord(*impl_, f); }
+void Context::FogCoordfv(const GLfloat* f) { if (f) FogCoordf(*f); }
+void Context::FogCoordd(GLdouble f) { setFogCoord(*impl_, static_cast<float>(f)); }
+void Context::FogCoorddv(const GLdouble* f) { if (f) FogCoordd(*f); }
 
 // --- glEdgeFlag ---
 void Context::EdgeFlag(GLboolean flag) {

@@ -9,7 +9,8 @@ namespace glff {
 
 // The enables GL_ENABLE_BIT covers, gathered so one copy can be saved and restored.
 struct Enables {
-  bool lighting, colorMaterial, normalize, rescale, cull, depthTest, scissor, dither, blend, alphaTest;
+  bool lighting, colorMaterial, normalize, rescale, cull, depthTest, scissor, dither, blend, alphaTest, fog;
+  bool offsetFill, offsetLine, offsetPoint;
   std::array<bool, kMaxLights> lights;
   std::map<GLenum, bool> stored;
 };
@@ -29,6 +30,8 @@ struct AttribFrame {
   Viewport viewport;
   Scissor scissor;
   float pointSize, lineWidth;
+  Fog fog;
+  Hints hints;
 };
 
 

@@ -38,7 +38,7 @@ enum ArrayIndex : int {
   kVertexArray, kNormalArray, kColorArray, kSecondaryColorArray, kEdgeFlagArray,
   kTexCoordArray,  // stored only: glff has no textures
   kIndexArray,     // stored only: colour-index mode does not exist
-  kFogCoordArray,  // stored only: no fog yet
+  kFogCoordArray,
   kArrayCount
 };
 

@@ -15,13 +15,13 @@ namespace glff {
 const char* version() { return "0.1.0"; }
 
 void VertexBatch::clear() {
-  for (auto* v : {&x, &y, &z, &w, &nx, &ny, &nz, &r, &g, &b, &a, &sr, &sg, &sb}) v->clear();
+  for (auto* v : {&x, &y, &z, &w, &nx, &ny, &nz, &r, &g, &b, &a, &sr, &sg, &sb, &fog}) v->clear();
   edge.clear();
   prims.clear();
 }
 
 void VertexBatch::reserve(size_t n) {
-  for (auto* v : {&x, &y, &z, &w, &nx, &ny, &nz, &r, &g, &b, &a, &sr, &sg, &sb}) v->reserve(n);
+  for (auto* v : {&x, &y, &z, &w, &nx, &ny, &nz, &r, &g, &b, &a, &sr, &sg, &sb, &fog}) v->reserve(n);
   edge.reserve(n);
 }
 
@@ -33,15 +33,24 @@ MatrixStack& ContextImpl::currentStack() {
   }
 }
 
-void ContextImpl::flushVertices() {
-  // Between glBegin and glEnd the open primitive must stay whole: the few calls allowed there
-  // that change state (glMaterial) take effect on the pending batch instead.
-  if (insideBeginEnd) return;
+void ContextImpl::drawPending() {
   mergeable = false;
   if (batch.prims.empty()) return;
   materialPending = false;
   drawBatch(*this);
+}
+
+void ContextImpl::flushVertices() {
+  // Between glBegin and glEnd the open primitive must stay whole: the few calls allowed there
+  // that change state (glMaterial) take effect on the pending batch instead.
+  if (insideBeginEnd) return;
+  const bool stored = storedVertices || !batch.prims.empty();
+  drawPending();
+  if (!stored) return;  // FLUSH_VERTICES acts only when vertices were stored
+  // vbo_exec_FlushVertices_internal(FLUSH_STORED_VERTICES): vbo_reset_all_attr.
   perVertexAttribs = 0;
+  formatHasPosition = false;
+  storedVertices = false;
 }
 
 void ContextImpl::updateColorMaterial() {

@@ -3,7 +3,9 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <functional>
+#include <initializer_list>
 #include <map>
 #include <string>
 #include <vector>
@@ -26,6 +28,11 @@ namespace glff {
     }                                      \
   } while (0)
 
+// VBO_MAX_PRIM (vbo.h): how many primitives Mesa's immediate mode collects before it draws.
+constexpr size_t kVboMaxPrims = 64;
+
+enum AttribBit : unsigned { kAttrColor = 1, kAttrNormal = 2, kAttrSecondary = 4, kAttrEdge = 8, kAttrFog = 16 };
+
 struct ContextImpl {
   // --- GL state ---
   Lighting lighting;
@@ -34,6 +41,8 @@ struct ContextImpl {
   DepthState depth;
   Scissor scissor;
   ColorOps colorOps;
+  Fog fog;
+  Hints hints;
   Current current;
   Vec4 clearColor{0, 0, 0, 0};
   bool dither = true;  // stored for glIsEnabled; neither llvmpipe nor softpipe dithers
@@ -64,8 +73,15 @@ struct ContextImpl {
   VertexBatch batch;
   // Set when a state call or a vertex format change ends Mesa's draw merging (vbo_merge_draws).
   bool mergeable = false;
-  // Attributes sent between glBegin and glEnd since the last flush: Mesa's vertex format.
+  bool mergeWithPrevious = false;  // decided at glBegin, applied at glEnd
+  // Attributes that vary per vertex in the pending batch (AttribBit): for an array draw its enabled
+  // arrays; for immediate mode Mesa's vertex format (vbo_exec_api.c), which an attribute call joins
+  // inside or outside glBegin/glEnd and which starts again at a FLUSH_VERTICES with stored vertices,
+  // or at a glBegin while it has no position. Mesa's programs read the others as constants
+  // (ctx->VertexProgram._VaryingInputs).
   unsigned perVertexAttribs = 0;
+  bool formatHasPosition = false;  // a glVertex since the format started again
+  bool storedVertices = false;     // FLUSH_STORED_VERTICES in ctx->Driver.NeedFlush
 
   // --- Framebuffer ---
   Framebuffer fb;
@@ -74,8 +90,10 @@ struct ContextImpl {
   std::function<void()> onFlush;
 
   // Draws what is pending. Every call that changes state which drawing reads calls it first, as
-  // Mesa's FLUSH_VERTICES does.
+  // Mesa's FLUSH_VERTICES does; the vertex format then starts again.
   void flushVertices();
+  // Draws what is pending and keeps the vertex format (vbo_exec_vtx_flush alone).
+  void drawPending();
   // The current colour changed: with GL_COLOR_MATERIAL on, the tracked material follows it
   // (GL 1.5 section 2.14.3; Mesa _mesa_update_color_material).
   void updateColorMaterial();
@@ -89,8 +107,21 @@ struct ContextImpl {
 // endDraw closes it. Array draws do not change the current colour, normal or material.
 void beginDraw(ContextImpl& c, GLenum mode, bool indexed);
 void appendVertex(ContextImpl& c, const float pos[4], const float normal[3], const float color[4],
-                  const float secondary[3], bool edgeFlag);
+                  const float secondary[3], float fogCoord, bool edgeFlag);
 void endDraw(ContextImpl& c);
+
+// A setter's common shape: Mesa returns early when the value does not change, and flushes pending
+// vertices (FLUSH_VERTICES) before it does.
+template <class T>
+void setState(ContextImpl& c, T& field, T value) {
+  if (field == value) return;
+  c.flushVertices();
+  field = value;
+}
+
+inline bool oneOf(GLenum v, std::initializer_list<GLenum> allowed) {
+  return std::find(allowed.begin(), allowed.end(), v) != allowed.end();
+}
 
 // A GL enum's name, for messages ("GL_LIGHT0"); hex when unknown.
 std::string enumName(GLenum e);

@@ -24,9 +24,11 @@ inline bool depthPasses(GLenum func, uint32_t z, uint32_t stored) {
   }
 }
 
-// The alpha test compares the fragment's alpha in float (GL 1.5 section 4.1.4); after the unorm
-// clamp for fixed-point buffers.
-inline bool alphaPasses(GLenum func, float a, float ref) {
+// The alpha test (GL 1.5 section 4.1.4) in the colour buffer's precision (lp_bld_alpha.c): an RGBA8
+// buffer compares alpha and reference as unorm8 integers after clamping both, a float buffer
+// compares the floats.
+template <class T>
+inline bool alphaPasses(GLenum func, T a, T ref) {
   switch (func) {
     case GL_NEVER: return false;
     case GL_LESS: return a < ref;
@@ -108,8 +110,10 @@ inline void writeFragment(const RasterState& rs, const Fragment& f) {
   const size_t index = static_cast<size_t>(f.y) * static_cast<size_t>(fb.width) + static_cast<size_t>(f.x);
   const bool unorm = fb.storage == ColorStorage::Unorm8;
   if (ops.alphaTest) {
-    const float a = unorm ? mesa::clamp01(f.color[3]) : f.color[3];
-    if (!alphaPasses(ops.alphaFunc, a, ops.alphaRef)) return;
+    const bool pass = unorm ? alphaPasses<int>(ops.alphaFunc, mesa::floatToUnorm8(mesa::clamp01(f.color[3])),
+                                               mesa::floatToUnorm8(ops.alphaRef))
+                            : alphaPasses<float>(ops.alphaFunc, f.color[3], ops.alphaRef);
+    if (!pass) return;
   }
   if (rs.depthTest) {
     const uint32_t z = fb.depthBits == 16 ? mesa::floatToZ16(f.z) : mesa::floatToZ24(f.z);

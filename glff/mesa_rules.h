@@ -139,6 +139,95 @@ inline float powT(float x, float y) {
   return exp2ApproxT<Fma>(log2ApproxT<Fma>(x) * y);
 }
 
+// --- Fog (ffvertex_prog.c build_fog; ff_fragment_shader.cpp emit_fog_instructions as glsl_to_nir
+// and llvmpipe's NIR options leave it; prog_statevars.c STATE_FOG_PARAMS_OPTIMIZED) -------------
+
+// The eye-space z the fog program reads when lighting has not computed the eye position already
+// (get_eye_position_z): DP4 of the object position with the modelview's third row, which
+// nir_lower_alu_width sums from the last component. `m` is column-major.
+inline float eyeZRow(const float* m, float x, float y, float z, float w) {
+  return ((w * m[14] + z * m[10]) + y * m[6]) + x * m[2];
+}
+
+// GL_EYE_RADIAL_NV: RCP(RSQ(DP3(eye, eye))), two IEEE divides around a correctly rounded sqrt.
+inline float eyeRadialDistance(float x, float y, float z) { return 1.0f / rsq(dp3(x, y, z, x, y, z)); }
+
+enum class FogMode : uint8_t { Linear, Exp, Exp2 };
+
+// The four constants the fragment program reads, computed in C: linear fog as one multiply-add,
+// exp and exp2 as 2^-(...) with the density premultiplied by 1/ln 2 or 1/sqrt(ln 2) in double.
+// start == end gives scale 1, so the factor is clamp(c - end) and never NaN.
+struct FogConstants {
+  float scale, bias, expDensity, exp2Density;
+};
+inline FogConstants fogConstants(float start, float end, float density) {
+  FogConstants k;
+  k.scale = end == start ? 1.0f : -1.0f / (end - start);
+  k.bias = end * -k.scale;
+  k.expDensity = static_cast<float>(density * 1.4426950408889634074);    // M_LOG2E
+  k.exp2Density = static_cast<float>(density * 1.201122408786449815);    // ONE_DIV_SQRT_LN2
+  return k;
+}
+
+// The fog factor f of fragment fog coordinate c: multiplies and adds unfused (llvmpipe lowers
+// ffma), exp2 is lp_build_exp2; then saturate as fmax(f, 0) and fmin(., 1), where NaN gives 0.
+template <bool Fma>
+inline float fogFactorT(FogMode mode, const FogConstants& k, float c) {
+  float f;
+  if (mode == FogMode::Linear) {
+    f = c * k.scale + k.bias;
+  } else if (mode == FogMode::Exp) {
+    f = exp2ApproxT<Fma>(-(c * k.expDensity));
+  } else {
+    const float t = c * k.exp2Density;
+    f = exp2ApproxT<Fma>(-(t * t));
+  }
+  return f > 0.0f ? (f < 1.0f ? f : 1.0f) : 0.0f;
+}
+
+// C = f*C_r + (1 - f)*C_f in the program's order: fogColour * (1 + -f) + colour * f, three
+// roundings. Alpha is not fogged.
+inline float fogBlend(float fogColor, float color, float f) { return fogColor * (1.0f + -f) + color * f; }
+
+// Mesa's C clamp to [0, 1] (CLAMP(x, 0.0f, 1.0f) and SATURATE in util/macros.h): NaN and -0 give +0.
+inline float saturate(float x) { return x > 0.0f ? (x > 1.0f ? 1.0f : x) : 0.0f; }
+
+// --- Polygon offset (lp_state_setup.c lp_do_offset_tri, draw_pipe_offset.c do_offset_tri) --------
+
+// The units as both use them: units * mrd * 2 in double, mrd = 1 / (2^bits - 1) for a unorm depth
+// buffer (util_get_depth_format_mrd; 24 bits without one), rounded to float.
+inline float offsetUnits(float units, int depthBits) {
+  const double mrd = 1.0 / static_cast<double>((1ull << (depthBits == 16 ? 16 : 24)) - 1);
+  return static_cast<float>(units * mrd * 2);
+}
+
+// llvmpipe's setup, for triangles it draws itself: the window positions of setup's (reordered)
+// vertices, d01 = v0 - v1 and d20 = v2 - v0, ooa the reciprocal area setup already has; the slopes
+// are |cross(d20, d01).xy * ooa|, their maximum picked by an unordered compare (NaN picks dz/dx).
+// The result is added to every fragment's interpolated z.
+inline float setupDepthOffset(const float* v0, const float* v1, const float* v2, float ooa, float factor,
+                              float units) {
+  const float dx01 = v0[0] - v1[0], dy01 = v0[1] - v1[1], dz01 = v0[2] - v1[2];
+  const float dx20 = v2[0] - v0[0], dy20 = v2[1] - v0[1], dz20 = v2[2] - v0[2];
+  const float dzdx = std::fabs((dz20 * dy01 - dy20 * dz01) * ooa);
+  const float dzdy = std::fabs((dx20 * dz01 - dz20 * dx01) * ooa);
+  const float slope = !(dzdx <= dzdy) ? dzdx : dzdy;
+  return units + slope * factor;
+}
+
+// The draw module's offset stage, for triangles of the draw pipeline (unfilled modes): e = v0 - v2,
+// f = v1 - v2 in the triangle's own order, det from the cull stage; C float, MAX2. The caller adds
+// the result to each vertex's z with saturate().
+inline float drawDepthOffset(const float* v0, const float* v1, const float* v2, float det, float factor,
+                             float units) {
+  const float invDet = 1.0f / det;
+  const float ex = v0[0] - v2[0], ey = v0[1] - v2[1], ez = v0[2] - v2[2];
+  const float fx = v1[0] - v2[0], fy = v1[1] - v2[1], fz = v1[2] - v2[2];
+  const float dzdx = std::fabs((ey * fz - ez * fy) * invDet);
+  const float dzdy = std::fabs((ez * fx - ex * fz) * invDet);
+  return units + (dzdx > dzdy ? dzdx : dzdy) * factor;
+}
+
 // Vertex colour clamp in the draw module (do_clamp_vertex_color, draw_llvm.c). The SSE min/max
 // pair it compiles to turns NaN into 1 (measured: colours from 1/0 attenuation and 0*inf).
 inline float clamp01(float x) {

@@ -4,15 +4,21 @@
 //   transformVertices()   transform.cpp     clip position, eye position, eye normal
 //   lightVertices()       lighting.cpp      front/back primary/secondary colours per vertex
 //   clampColors()         lighting.cpp      [0,1] clamp of every vertex colour
+//   fogCoordinates()      transform.cpp     the fog coordinate (with fog on)
 //   viewportAndClipMask() transform.cpp     window coordinates and clip masks
 //   Assembler::draw()     below             primitives from the ten modes, provoking vertex,
-//                                           the draw-pipeline decision, clipping (clip.cpp)
-//   rasterTriangle()      raster.cpp        snapping, facing, culling, coverage, interpolation
+//                                           the draw-pipeline decision, clipping (clip.cpp), and
+//                                           the draw module's stages for unfilled polygons (cull,
+//                                           twoside, polygon offset, flatshade, unfilled)
+//   rasterTriangle()      raster.cpp        snapping, facing, culling, coverage, interpolation,
+//                                           llvmpipe's own polygon offset
 //   rasterPoint/Line()    raster_points_lines.cpp
-//   writeFragment()       fragment_ops.cpp  depth test, colour conversion and write
+//   shadeFragment()       fragment_shader.h colour sum, fog
+//   writeFragment()       fragment_ops.h    alpha test, depth test, blending, colour mask, write
 //
-// A fragment's colour is computed in rasterTriangle (interpolation of the clamped vertex colours
-// that lightVertices produced) and converted in writeFragment.
+// A fragment's colour is computed in the rasterizers (interpolation of the clamped vertex colours
+// that lightVertices produced, or the constant current colour), shaded by shadeFragment and
+// converted in writeFragment.
 #include <cstring>
 
 #include "clip.h"
@@ -38,6 +44,10 @@ class Assembler {
       window_.translate[i] = ds.vpTranslate[i];
     }
   }
+
+  // llvmpipe flushes the draw module at the end of every draw call (llvmpipe_draw_vbo): state the
+  // pipeline stages keep from one triangle to the next starts again.
+  void flushDrawModule() { offsetChosen_ = false; }
 
   void draw(const Primitive& p) {
     // vsplit segments: the first primitive's vertex count and the increment per primitive decide
@@ -97,6 +107,9 @@ class Assembler {
   bool indexed_ = false;
   // Vertex indices of a fan piece (vertex 0 followed by a window), or null.
   const uint32_t* remap_ = nullptr;
+  // The draw module's offset stage: what its first triangle since the last flush chose.
+  bool offsetChosen_ = false;
+  float offsetFactor_ = 0.0f, offsetUnits_ = 0.0f;
 
   uint32_t index(uint32_t base, uint32_t i) const { return remap_ ? remap_[base + i] : base + i; }
 
@@ -113,6 +126,7 @@ class Assembler {
     }
     for (int s = 0; s < 4; ++s)
       for (int c = 0; c < 4; ++c) v.color[s][c] = out_.color[s][c].empty() ? 0.0f : out_.color[s][c][i];
+    v.fog = out_.fog.empty() ? 0.0f : out_.fog[i];
     v.mask = out_.mask[i];
     v.edgeflag = in_.edge[i];
   }
@@ -228,7 +242,26 @@ class Assembler {
       rasterTriangle(rs_, a, b, c, prov, /*setupFtz=*/false);
       return;
     }
-    unfilledTriangle(a, b, c, prov, edges, det);
+    if (!rs_.drawOffset) {
+      unfilledTriangle(a, b, c, prov, edges, det);
+      return;
+    }
+    // The offset stage (draw_pipe_offset.c) works on copies of the vertices. Its first triangle
+    // after a flush picks the factor and units for all that follow, by that triangle's polygon
+    // mode and the enable for it, zero when off; every triangle then has its z moved by the offset
+    // and saturated, even by a zero offset.
+    if (!offsetChosen_) {
+      const bool ccw = det < 0.0f;
+      const GLenum mode = rs_.modeFront != rs_.modeBack && ccw != rs_.frontCcw ? rs_.modeBack : rs_.modeFront;
+      const bool on = mode == GL_FILL ? rs_.offsetFill : mode == GL_LINE ? rs_.offsetLine : rs_.offsetPoint;
+      offsetFactor_ = on ? rs_.offsetFactor : 0.0f;
+      offsetUnits_ = on ? rs_.offsetUnits : 0.0f;
+      offsetChosen_ = true;
+    }
+    ClipVertex v[3] = {a, b, c};
+    const float z = mesa::drawDepthOffset(a.win, b.win, c.win, det, offsetFactor_, offsetUnits_);
+    for (ClipVertex& x : v) x.win[2] = mesa::saturate(x.win[2] + z);
+    unfilledTriangle(v[0], v[1], v[2], prov, edges, det);
   }
 
   void unfilledTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, const ClipVertex& prov,
@@ -308,7 +341,7 @@ void drawBatch(ContextImpl& ctx) {
   mesa::DenormalMode::set(true);  // draw_vbo: FTZ and DAZ for the vertex stages and the clipper
   static thread_local VertexOutputs out;
   const size_t n = batch.size();
-  out.resize(n, ds.key.enabled);
+  out.resize(n, ds.key.enabled, ds.fogSource != FogSource::None);
   transformVertices(ds, batch, out);
   if (ds.key.enabled) {
     lightVertices(ds, batch, out);
@@ -320,11 +353,19 @@ void drawBatch(ContextImpl& ctx) {
     std::memcpy(out.color[kFrontPrimary][3].data(), batch.a.data(), n * sizeof(float));
   }
   clampColors(ds, out, n);
+  if (ds.fogSource != FogSource::None) fogCoordinates(ds, batch, out);
   viewportAndClipMask(ds, out, n);
 
   const RasterState rs = makeRasterState(ctx, ds);
   Assembler assembler(ds, batch, out, rs);
-  for (const Primitive& p : batch.prims) assembler.draw(p);
+  // Mesa hands consecutive primitives of one mode to llvmpipe as one multi-draw
+  // (st_draw_gallium_multimode), so the draw module is flushed where the mode changes.
+  GLenum lastMode = ~0u;
+  for (const Primitive& p : batch.prims) {
+    if (p.mode != lastMode) assembler.flushDrawModule();
+    lastMode = p.mode;
+    assembler.draw(p);
+  }
   batch.clear();
 }
 

@@ -19,7 +19,8 @@ struct VertexOutputs {
   std::vector<float> pos[3];    // lighting-space vertex position (only when lighting needs it)
   std::vector<float> nrm[3];    // lighting-space normal (only when lighting)
   std::vector<float> color[4][4];  // [ColorSlot][r,g,b,a], clamped to [0,1]
-  void resize(size_t n, bool lit);
+  std::vector<float> fog;          // the fog coordinate the fragment stage interpolates (with fog on)
+  void resize(size_t n, bool lit, bool fog);
 };
 
 // A vertex as the clipper and the rasterizer see it: position plus the colours setup may read.
@@ -27,6 +28,7 @@ struct ClipVertex {
   float clip[4];
   float win[4];    // x, y, z, 1/w
   float color[4][4];
+  float fog;       // fog coordinate, interpolated perspective-correctly whatever the shade model
   uint32_t mask;
   uint8_t edgeflag;  // glEdgeFlag: may an unfilled polygon draw the edge that starts here
 };
@@ -37,6 +39,7 @@ void transformVertices(const DerivedState& ds, const VertexBatch& in, VertexOutp
 void lightVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
 void lightVerticesGeneral(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
 void clampColors(const DerivedState& ds, VertexOutputs& out, size_t n);
+void fogCoordinates(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
 void viewportAndClipMask(const DerivedState& ds, VertexOutputs& out, size_t n);
 
 // Runs the whole pipeline over the pending batch (pipeline.cpp).

@@ -4,7 +4,8 @@
 //  - coverage is three exact integer edge functions with the fill convention of do_triangle_ccw
 //    (left and bottom edges in GL terms own the pixel centres they pass through);
 //  - attribute planes come from the float positions (lp_state_setup.c calc_coef), evaluated per
-//    pixel with fused multiply-adds and a perspective divide (lp_bld_interp.c).
+//    pixel with fused multiply-adds and a perspective divide (lp_bld_interp.c);
+//  - a polygon offset from setup is added to every fragment's interpolated z (lp_do_offset_tri).
 #include <algorithm>
 #include <cmath>
 #include <cstdint>
@@ -37,6 +38,8 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
   rs.twoSide = ds.key.enabled && ds.key.twoSide;
   rs.flat = ds.flat;
   rs.colorSum = ds.colorSum;
+  rs.constantColor = !ds.key.enabled && !(ctx.perVertexAttribs & kAttrColor);
+  for (int c = 0; c < 4; ++c) rs.currentColor[c] = mesa::saturate(ctx.current.color[c]);
   rs.depthTest = ctx.depth.test && ctx.fb.hasDepth();
   rs.depthFunc = ctx.depth.func;
   rs.depthWrite = ctx.depth.writeMask;
@@ -48,6 +51,35 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
   if (rs.cullEnabled && rs.cullFace == GL_BACK) rs.modeBack = rs.modeFront;
   if (rs.cullEnabled && rs.cullFace == GL_FRONT) rs.modeFront = rs.modeBack;
   rs.unfilled = rs.modeFront != GL_FILL || rs.modeBack != GL_FILL;
+
+  rs.fog = ds.fogSource != FogSource::None;
+  if (rs.fog) {
+    const Fog& fog = ctx.fog;
+    rs.fogMode = fog.mode == GL_LINEAR ? mesa::FogMode::Linear
+                 : fog.mode == GL_EXP  ? mesa::FogMode::Exp
+                                       : mesa::FogMode::Exp2;
+    rs.fogConstants = ds.fogConstants;
+    for (int c = 0; c < 3; ++c) rs.fogColor[c] = fog.color[c];
+  }
+
+  // st_update_rasterizer passes the factor and units only while an offset enable is on. The draw
+  // module's stage honours the enable of each polygon mode (draw_pipe_offset.c offset_first_tri);
+  // llvmpipe's own setup never reads them and offsets every triangle it draws (lp_state_setup.c).
+  const Polygon& poly = ctx.polygon;
+  if (poly.anyOffset()) {
+    rs.offsetFactor = poly.offsetFactor;
+    if (rs.unfilled) {
+      // The stage converts the units inside draw_vbo, under flush-to-zero (this caller has set it).
+      rs.offsetUnits = mesa::offsetUnits(poly.offsetUnits, ctx.fb.depthBits);
+      rs.drawOffset = true;
+      rs.offsetFill = poly.offsetFill;
+      rs.offsetLine = poly.offsetLine;
+      rs.offsetPoint = poly.offsetPoint;
+    } else {
+      rs.offsetUnits = ds.setupOffsetUnits;
+      rs.setupOffset = rs.offsetFactor != 0.0f || rs.offsetUnits != 0.0f;
+    }
+  }
   return rs;
 }
 
@@ -151,17 +183,27 @@ template <bool Fma>
     return ch < 4 ? p->color[primary][ch] : p->color[secondary][ch - 4];
   };
   Plane colorPlanes[7];
-  Plane wPlane{};
-  float flatColor[7];
-  if (rs.flat) {
-    for (int ch = 0; ch < channels; ++ch) flatColor[ch] = attr(&provoking, ch);
+  Plane wPlane{}, fogPlane{};
+  float constColor[7];  // flat shading's provoking colour, or the constant current colour
+  // Perspective-correct attributes: planes of a * (1/w), divided by the 1/w plane per pixel. The fog
+  // coordinate is one whatever the shade model.
+  const bool interpolated = !rs.flat && !rs.constantColor;
+  const bool perspective = interpolated || rs.fog;
+  if (perspective) wPlane = ps.plane(v[0]->win[3], v[1]->win[3], v[2]->win[3]);
+  if (rs.constantColor) {
+    std::copy(rs.currentColor, rs.currentColor + 4, constColor);
+  } else if (rs.flat) {
+    for (int ch = 0; ch < channels; ++ch) constColor[ch] = attr(&provoking, ch);
   } else {
-    // Perspective-correct colours: planes of colour * (1/w), divided by the 1/w plane per pixel.
-    wPlane = ps.plane(v[0]->win[3], v[1]->win[3], v[2]->win[3]);
     for (int ch = 0; ch < channels; ++ch)
       colorPlanes[ch] = ps.plane(attr(v[0], ch) * v[0]->win[3], attr(v[1], ch) * v[1]->win[3],
                                  attr(v[2], ch) * v[2]->win[3]);
   }
+  if (rs.fog) fogPlane = ps.plane(v[0]->fog * v[0]->win[3], v[1]->fog * v[1]->win[3], v[2]->fog * v[2]->win[3]);
+  // Polygon offset, computed by setup and added to every fragment's z.
+  const float zOffset =
+      rs.setupOffset ? mesa::setupDepthOffset(v[0]->win, v[1]->win, v[2]->win, ooa, rs.offsetFactor, rs.offsetUnits)
+                     : 0.0f;
 
   mesa::DenormalMode::set(true);  // lp_rast runs fragments with FTZ/DAZ
   const int64_t one = mesa::kFixedOne;
@@ -175,18 +217,16 @@ template <bool Fma>
         f.y = py;
         const float fx = static_cast<float>(px), fy = static_cast<float>(py);
         f.z = zPlane.at<Fma>(fx, fy);
+        if (rs.setupOffset) f.z = f.z + zOffset;
+        const float rw = perspective ? 1.0f / wPlane.at<Fma>(fx, fy) : 0.0f;
         float col[7];
-        if (rs.flat) {
-          std::copy(flatColor, flatColor + channels, col);
+        if (!interpolated) {
+          std::copy(constColor, constColor + channels, col);
         } else {
-          const float rw = 1.0f / wPlane.at<Fma>(fx, fy);
           for (int ch = 0; ch < channels; ++ch) col[ch] = colorPlanes[ch].at<Fma>(fx, fy) * rw;
         }
-        for (int ch = 0; ch < 4; ++ch) f.color[ch] = col[ch];
-        if (rs.colorSum) {
-          // The fragment program adds the secondary colour after interpolation (ff_fragment_shader).
-          for (int ch = 0; ch < 3; ++ch) f.color[ch] = col[ch] + col[4 + ch];
-        }
+        const float fogCoord = rs.fog ? fogPlane.at<Fma>(fx, fy) * rw : 0.0f;
+        shadeFragment<Fma>(rs, col, fogCoord, f.color);
         writeFragment(rs, f);
       }
       for (int i = 0; i < 3; ++i) row[i] -= e[i].dcdx * one;

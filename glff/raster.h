@@ -1,8 +1,9 @@
 // Triangle setup and rasterization with llvmpipe's rules (lp_setup_tri.c, lp_state_setup.c,
-// lp_bld_interp.c), and the fragment operations they feed (fragment_ops.cpp).
+// lp_bld_interp.c), and the fragment program and operations they feed (fragment_shader.h, fragment_ops.h).
 #pragma once
 
 #include "framebuffer.h"
+#include "mesa_rules.h"
 #include "state.h"
 #include "pipeline.h"
 
@@ -18,6 +19,11 @@ struct RasterState {
   bool twoSide = false;   // choose the back colours for back-facing triangles
   bool flat = false;      // constant colours from the provoking vertex
   bool colorSum = false;  // add the secondary colour per fragment
+  // Unlit and without a per-vertex colour, the fragment program reads the current colour as a
+  // constant (ff_fragment_shader.cpp get_source; STATE_CURRENT_ATTRIB_MAYBE_VP_CLAMPED saturates it)
+  // instead of interpolating equal vertex colours, which perspective division would round.
+  bool constantColor = false;
+  float currentColor[4] = {};
   bool depthTest = false;
   GLenum depthFunc = GL_LESS;
   bool depthWrite = true;
@@ -28,6 +34,18 @@ struct RasterState {
   // (st_atom_rasterizer.c); `unfilled` when either is not GL_FILL, which forces the draw pipeline.
   GLenum modeFront = GL_FILL, modeBack = GL_FILL;
   bool unfilled = false;
+  // Fog in the fragment program (fragment_shader.h).
+  bool fog = false;
+  mesa::FogMode fogMode = mesa::FogMode::Exp;
+  mesa::FogConstants fogConstants{};
+  float fogColor[3] = {};
+  // Polygon offset. llvmpipe draws filled triangles itself and adds setupOffset's offset per
+  // fragment; with an unfilled mode every triangle goes through the draw module, whose offset stage
+  // moves the vertices instead (drawOffset). Factor and units as setup uses them (offsetUnits).
+  bool setupOffset = false;
+  bool drawOffset = false;
+  bool offsetFill = false, offsetLine = false, offsetPoint = false;  // the draw stage's per-mode enables
+  float offsetFactor = 0.0f, offsetUnits = 0.0f;
 };
 
 RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds);
@@ -44,7 +62,7 @@ struct ClipWindow;
 // Clips a line in place against the planes in `planes`; false when nothing is left.
 bool clipLine(ClipVertex& v0, ClipVertex& v1, uint32_t planes, const ClipWindow& w);
 
-// Fragment operations for one pixel (fragment_ops.cpp): depth test, then the colour write.
+// One fragment on its way to the fragment operations (fragment_ops.h).
 struct Fragment {
   int x, y;       // gallium pixel coordinates
   float z;        // window z before clamping
@@ -52,4 +70,5 @@ struct Fragment {
 };
 }  // namespace glff
 
+#include "fragment_shader.h"
 #include "fragment_ops.h"

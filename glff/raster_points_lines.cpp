@@ -17,20 +17,19 @@ struct LinePlane {
   float at(float px, float py) const { return mesa::fmuladd(dady, py, mesa::fmuladd(dadx, px, a0)); }
 };
 
-void shadeAndWrite(const RasterState& rs, int px, int py, float z, const float* color) {
+void shadeAndWrite(const RasterState& rs, int px, int py, float z, const float* color, float fogCoord) {
   if (px < rs.x0 || px >= rs.x1 || py < rs.y0 || py >= rs.y1) return;
   Fragment f;
   f.x = px;
   f.y = py;
   f.z = z;
-  for (int c = 0; c < 4; ++c) f.color[c] = color[c];
-  if (rs.colorSum)
-    for (int c = 0; c < 3; ++c) f.color[c] = color[c] + color[4 + c];
+  if (mesa::hostHasFma()) shadeFragment<true>(rs, color, fogCoord, f.color);
+  else shadeFragment<false>(rs, color, fogCoord, f.color);
   writeFragment(rs, f);
 }
 
 void gatherColor(const RasterState& rs, const ClipVertex& v, float* out) {
-  for (int c = 0; c < 4; ++c) out[c] = v.color[kFrontPrimary][c];
+  for (int c = 0; c < 4; ++c) out[c] = rs.constantColor ? rs.currentColor[c] : v.color[kFrontPrimary][c];
   for (int c = 0; c < 3; ++c) out[4 + c] = rs.colorSum ? v.color[kFrontSecondary][c] : 0.0f;
 }
 
@@ -63,13 +62,15 @@ void rasterPoint(const RasterState& rs, const ClipVertex& v) {
   }
   float color[7];
   gatherColor(rs, v, color);
-  if (!rs.flat) {
-    // Smooth colours go through the perspective divide: (c * oow) * (1/oow), two roundings.
-    const float rw = 1.0f / v.win[3];
+  // Smooth colours and the fog coordinate go through the perspective divide: (a * oow) * (1/oow),
+  // two roundings.
+  const float rw = 1.0f / v.win[3];
+  if (!rs.flat && !rs.constantColor)
     for (float& c : color) c = (c * v.win[3]) * rw;
-  }
+  const float fogCoord = (v.fog * v.win[3]) * rw;
   for (int py = std::max(y0, rs.y0); py < std::min(y0 + iw, rs.y1); ++py)
-    for (int px = std::max(x0, rs.x0); px < std::min(x0 + iw, rs.x1); ++px) shadeAndWrite(rs, px, py, v.win[2], color);
+    for (int px = std::max(x0, rs.x0); px < std::min(x0 + iw, rs.x1); ++px)
+      shadeAndWrite(rs, px, py, v.win[2], color, fogCoord);
 }
 
 void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v2) {
@@ -178,11 +179,13 @@ void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v
   gatherColor(rs, v2, c2);
   const int channels = rs.colorSum ? 7 : 4;
   LinePlane colorPlanes[7];
-  LinePlane wPlane{};
-  if (!rs.flat) {
-    wPlane = plane(v1.win[3], v2.win[3]);
+  LinePlane wPlane{}, fogPlane{};
+  const bool interpolated = !rs.flat && !rs.constantColor;
+  const bool perspective = interpolated || rs.fog;  // the fog coordinate is perspective-correct even when flat
+  if (perspective) wPlane = plane(v1.win[3], v2.win[3]);
+  if (interpolated)
     for (int ch = 0; ch < channels; ++ch) colorPlanes[ch] = plane(c1[ch] * v1.win[3], c2[ch] * v2.win[3]);
-  }
+  if (rs.fog) fogPlane = plane(v1.fog * v1.win[3], v2.fog * v2.win[3]);
 
   const int64_t minX = std::min({X[0], X[1], X[2], X[3]}), maxX = std::max({X[0], X[1], X[2], X[3]});
   const int64_t minY = std::min({Y[0], Y[1], Y[2], Y[3]}), maxY = std::max({Y[0], Y[1], Y[2], Y[3]});
@@ -196,14 +199,15 @@ void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v
       for (int i = 0; i < 4 && inside; ++i) inside = c[i] - 256 * dcdx[i] * px + 256 * dcdy[i] * py > 0;
       if (!inside) continue;
       const float fx = static_cast<float>(px), fy = static_cast<float>(py);
+      const float rw = perspective ? 1.0f / wPlane.at(fx, fy) : 0.0f;
       float col[7] = {};
-      if (rs.flat) {
-        std::copy(c2, c2 + 7, col);  // the second vertex provokes
+      if (!interpolated) {
+        std::copy(c2, c2 + 7, col);  // the second vertex provokes, or the constant colour
       } else {
-        const float rw = 1.0f / wPlane.at(fx, fy);
         for (int ch = 0; ch < channels; ++ch) col[ch] = colorPlanes[ch].at(fx, fy) * rw;
       }
-      shadeAndWrite(rs, px, py, zPlane.at(fx, fy), col);
+      const float fogCoord = rs.fog ? fogPlane.at(fx, fy) * rw : 0.0f;
+      shadeAndWrite(rs, px, py, zPlane.at(fx, fy), col, fogCoord);
     }
   }
 }
@@ -228,6 +232,7 @@ bool clipLine(ClipVertex& v0, ClipVertex& v1, uint32_t planes, const ClipWindow&
     for (int i = 0; i < 4; ++i) out.clip[i] = base.clip[i] + t * (other.clip[i] - base.clip[i]);
     for (int s = 0; s < 4; ++s)
       for (int c = 0; c < 4; ++c) out.color[s][c] = base.color[s][c] + t * (other.color[s][c] - base.color[s][c]);
+    out.fog = base.fog + t * (other.fog - base.fog);
     const float oow = 1.0f / out.clip[3];
     for (int i = 0; i < 3; ++i) out.win[i] = ((out.clip[i] * oow) * w.scale[i]) + w.translate[i];
     out.win[3] = oow;

@@ -96,6 +96,37 @@ struct Polygon {
   GLenum frontFace = GL_CCW;
   GLenum modeFront = GL_FILL;
   GLenum modeBack = GL_FILL;
+  // glPolygonOffset and its three enables (GL 1.5 section 3.5.5, table 6.13).
+  float offsetFactor = 0;
+  float offsetUnits = 0;
+  bool offsetFill = false, offsetLine = false, offsetPoint = false;
+  bool anyOffset() const { return offsetFill || offsetLine || offsetPoint; }
+};
+
+// Fog (GL 1.5 section 3.10, table 6.12), with NV_fog_distance's mode, which Mesa accepts too.
+struct Fog {
+  bool enabled = false;
+  GLenum mode = GL_EXP;
+  // Clamped to [0, 1] when set. Mesa also keeps the unclamped value, but OSMesa's framebuffers all
+  // count as fixed-point (_AllColorBuffersFixedPoint), so only the clamped one is ever used or read.
+  Vec4 color{0, 0, 0, 0};
+  float density = 1;
+  float start = 0;
+  float end = 1;
+  float index = 0;  // GL_FOG_INDEX: stored, colour-index mode does not exist
+  GLenum coordSource = GL_FRAGMENT_DEPTH;
+  GLenum distanceMode = GL_EYE_PLANE_ABSOLUTE_NV;
+};
+
+// glHint targets (GL 1.5 table 6.29); llvmpipe acts on none of them.
+struct Hints {
+  GLenum perspectiveCorrection = GL_DONT_CARE;
+  GLenum pointSmooth = GL_DONT_CARE;
+  GLenum lineSmooth = GL_DONT_CARE;
+  GLenum polygonSmooth = GL_DONT_CARE;
+  GLenum fog = GL_DONT_CARE;
+  GLenum generateMipmap = GL_DONT_CARE;
+  GLenum textureCompression = GL_DONT_CARE;
 };
 
 struct DepthState {
@@ -134,6 +165,7 @@ struct Current {
   Vec4 color{1, 1, 1, 1};
   Vec4 secondaryColor{0, 0, 0, 1};
   Vec3 normal{0, 0, 1};
+  float fogCoord = 0;
   bool edgeFlag = true;
 };
 
@@ -154,6 +186,7 @@ struct VertexBatch {
   std::vector<float> nx, ny, nz;     // object normal
   std::vector<float> r, g, b, a;     // primary colour
   std::vector<float> sr, sg, sb;     // secondary colour
+  std::vector<float> fog;            // fog coordinate (glFogCoord)
   std::vector<uint8_t> edge;         // edge flag
   std::vector<Primitive> prims;
   uint32_t size() const { return static_cast<uint32_t>(x.size()); }

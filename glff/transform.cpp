@@ -2,12 +2,14 @@
 // coordinates and the clip mask. The arithmetic follows the fixed-function vertex program Mesa
 // generates (ffvertex_prog.c build_hpos, get_eye_position, get_transformed_normal) as llvmpipe runs
 // it, and the draw module's viewport and clip test (draw_llvm.c generate_viewport/generate_clipmask).
+#include <cmath>
+
 #include "mesa_rules.h"
 #include "pipeline.h"
 
 namespace glff {
 
-void VertexOutputs::resize(size_t n, bool lit) {
+void VertexOutputs::resize(size_t n, bool lit, bool fogged) {
   for (auto& v : clip) v.resize(n);
   for (auto& v : win) v.resize(n);
   mask.resize(n);
@@ -17,6 +19,8 @@ void VertexOutputs::resize(size_t n, bool lit) {
   }
   for (auto& slot : color)
     for (auto& v : slot) v.resize(n);
+  if (fogged) fog.resize(n);
+  else fog.clear();  // keeps the capacity; empty says "no fog" to the assembler
 }
 
 namespace {
@@ -72,6 +76,32 @@ void transformVertices(const DerivedState& ds, const VertexBatch& in, VertexOutp
       }
     }
     for (int r = 0; r < 3; ++r) out.nrm[r][i] = v[r];
+  }
+}
+
+// The fog coordinate per vertex (build_fog): the attribute's magnitude, or the eye-space distance
+// by GL_FOG_DISTANCE_MODE_NV, |z_e| by default. z_e comes from the eye position when lighting has
+// computed it (same chain as the clip position) and from a DP4 otherwise (mesa::eyeZRow).
+void fogCoordinates(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
+  const size_t n = in.size();
+  const float* mv = ds.eyeFromObject->m;
+  for (size_t i = 0; i < n; ++i) {
+    const float x = in.x[i], y = in.y[i], z = in.z[i], w = in.w[i];
+    float f;
+    switch (ds.fogSource) {
+      case FogSource::Attribute:
+        f = std::fabs(in.fog[i]);
+        break;
+      case FogSource::EyeRadial:
+        f = mesa::eyeRadialDistance(rowTransform(mv, 0, x, y, z, w), rowTransform(mv, 1, x, y, z, w),
+                                    rowTransform(mv, 2, x, y, z, w));
+        break;
+      default:
+        f = ds.fogEyeFromLighting ? rowTransform(mv, 2, x, y, z, w) : mesa::eyeZRow(mv, x, y, z, w);
+        if (ds.fogSource == FogSource::EyePlaneAbs) f = std::fabs(f);
+        break;
+    }
+    out.fog[i] = f;
   }
 }
 

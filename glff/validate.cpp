@@ -65,6 +65,19 @@ void validate(ContextImpl& ctx, DerivedState& out) {
   out.eyeFromObject = &mv;
   viewportTransform(ctx, out);
 
+  const Fog& fog = ctx.fog;
+  out.fogSource = FogSource::None;
+  out.fogEyeFromLighting = false;
+  if (fog.enabled) {
+    if (fog.coordSource == GL_FOG_COORDINATE) out.fogSource = FogSource::Attribute;
+    else if (fog.distanceMode == GL_EYE_RADIAL_NV) out.fogSource = FogSource::EyeRadial;
+    else if (fog.distanceMode == GL_EYE_PLANE) out.fogSource = FogSource::EyePlane;
+    else out.fogSource = FogSource::EyePlaneAbs;
+    out.fogConstants = mesa::fogConstants(fog.start, fog.end, fog.density);
+  }
+  // llvmpipe_update_derived builds the setup key before draw_vbo turns on flush-to-zero.
+  out.setupOffsetUnits = mesa::offsetUnits(ctx.polygon.offsetUnits, ctx.fb.depthBits);
+
   const Lighting& L = ctx.lighting;
   LightingKey& key = out.key;
   key = LightingKey{};
@@ -180,6 +193,9 @@ void validate(ContextImpl& ctx, DerivedState& out) {
     }
   }
   key.lightCount = n;
+  // build_lighting asks for the eye position for a positional light (VP), and for the local
+  // viewer's direction only where a specular term is computed.
+  out.fogEyeFromLighting = n > 0 && (anyPositional || (key.localViewer && !key.shininessZero));
 }
 
 }  // namespace glff

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "context_impl.h"
+#include "mesa_rules.h"
 
 namespace glff {
 
@@ -44,6 +45,9 @@ struct LightDerived {
   float prodAmbient[2][3] = {}, prodDiffuse[2][3] = {}, prodSpecular[2][3] = {};
 };
 
+// Where the vertex program takes the fog coordinate from (ffvertex_prog.c translate_fog_distance_mode).
+enum class FogSource { None, EyePlaneAbs, EyePlane, EyeRadial, Attribute };
+
 struct DerivedState {
   LightingKey key;
   std::array<LightDerived, kMaxLights> lights;
@@ -63,6 +67,15 @@ struct DerivedState {
   float vpScale[3] = {}, vpTranslate[3] = {};
   bool colorSum = false;     // secondary colour added per fragment
   bool flat = false;
+
+  FogSource fogSource = FogSource::None;  // None: fog is off
+  // Lighting computed the whole eye position (a positional light, or a local viewer with non-zero
+  // shininess), and build_fog reads its z instead of a DP4 of its own.
+  bool fogEyeFromLighting = false;
+  // Computed here, in the caller's floating-point mode, as Mesa computes them while validating state:
+  // the fragment program's fog constants and the polygon-offset units of llvmpipe's setup.
+  mesa::FogConstants fogConstants{};
+  float setupOffsetUnits = 0.0f;
 };
 
 void validate(ContextImpl& ctx, DerivedState& out);

@@ -5,6 +5,8 @@
 
 #include <glff/context.h>
 
+#include <cmath>
+
 namespace glff {
 namespace {
 
@@ -117,7 +119,7 @@ TEST(Api, ViewportAndClearErrors) {
 
 TEST(Api, UnimplementedEntryPointsRecordInvalidOperation) {
   Context gl;
-  gl.Fogf(GL_FOG_DENSITY, 0.5f);
+  gl.Accum(GL_ACCUM, 1.0f);
   EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
   EXPECT_EQ(gl.GenLists(1), 0u);
   EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
@@ -132,6 +134,193 @@ TEST(Api, EnableQueriesAndStringQueries) {
   EXPECT_NE(std::string(reinterpret_cast<const char*>(gl.GetString(GL_RENDERER))).find("glff"), std::string::npos);
   EXPECT_EQ(gl.GetString(GL_LIGHT0), nullptr);
   EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+}
+
+
+// --- Fog (GL 1.5 section 3.10, Mesa main/fog.c) ---
+
+GLfloat getf(Context& gl, GLenum pname) {
+  GLfloat f[4] = {};
+  gl.GetFloatv(pname, f);
+  return f[0];
+}
+GLint geti(Context& gl, GLenum pname) {
+  GLint i[4] = {};
+  gl.GetIntegerv(pname, i);
+  return i[0];
+}
+
+// The GL 1.5 initial fog state (table 6.12) and hint.
+void expectFogDefaults(Context& gl) {
+  EXPECT_FALSE(gl.IsEnabled(GL_FOG));
+  EXPECT_EQ(geti(gl, GL_FOG_MODE), GL_EXP);
+  EXPECT_EQ(getf(gl, GL_FOG_DENSITY), 1.0f);
+  EXPECT_EQ(getf(gl, GL_FOG_START), 0.0f);
+  EXPECT_EQ(getf(gl, GL_FOG_END), 1.0f);
+  EXPECT_EQ(getf(gl, GL_FOG_INDEX), 0.0f);
+  GLfloat c[4];
+  gl.GetFloatv(GL_FOG_COLOR, c);
+  for (float x : c) EXPECT_EQ(x, 0.0f);
+  EXPECT_EQ(geti(gl, GL_FOG_HINT), GL_DONT_CARE);
+}
+
+TEST(Fog, DefaultsPerSpec) {
+  Context gl;
+  expectFogDefaults(gl);
+  EXPECT_EQ(geti(gl, GL_FOG_COORDINATE_SOURCE), GL_FRAGMENT_DEPTH);
+  EXPECT_EQ(geti(gl, GL_FOG_DISTANCE_MODE_NV), GL_EYE_PLANE_ABSOLUTE_NV);
+  EXPECT_EQ(getf(gl, GL_CURRENT_FOG_COORDINATE), 0.0f);
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST(Fog, ErrorsLeaveTheStateUnchanged) {
+  Context gl;
+  gl.Fogf(GL_FOG_DENSITY, -0.5f);
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_VALUE));
+  gl.Fogi(GL_FOG_MODE, GL_LINE);
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  gl.Fogf(GL_FOG_MODE, 1e20f);  // (GLenum)(GLint)f: out of range, no enum
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  gl.Fogi(GL_FOG_COORDINATE_SOURCE, GL_FOG);
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  gl.Fogi(GL_FOG_DISTANCE_MODE_NV, GL_EYE_LINEAR);
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  gl.Fogf(GL_FOG_BIT, 1.0f);  // not a fog parameter
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  const GLint bad[4] = {1, 2, 3, 4};
+  gl.Fogiv(GL_LIGHTING, bad);
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  gl.Begin(GL_TRIANGLES);
+  gl.Fogf(GL_FOG_START, 2.0f);
+  gl.End();
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  expectFogDefaults(gl);
+  // Density 0 and NaN are not negative: both are stored (Mesa tests *params < 0).
+  gl.Fogf(GL_FOG_DENSITY, 0.0f);
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+  gl.Fogf(GL_FOG_DENSITY, NAN);
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_TRUE(std::isnan(getf(gl, GL_FOG_DENSITY)));
+}
+
+TEST(Fog, ParameterFormsAndQueries) {
+  Context gl;
+  GLfloat f[4];
+  GLint i[4];
+  gl.Fogf(GL_FOG_MODE, static_cast<GLfloat>(GL_LINEAR));
+  gl.Fogi(GL_FOG_START, 3);
+  gl.Fogf(GL_FOG_END, 7.5f);
+  gl.Fogi(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE);
+  gl.Fogi(GL_FOG_DISTANCE_MODE_NV, GL_EYE_RADIAL_NV);
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(geti(gl, GL_FOG_MODE), GL_LINEAR);
+  EXPECT_EQ(getf(gl, GL_FOG_START), 3.0f);
+  EXPECT_EQ(geti(gl, GL_FOG_END), 8);  // TYPE_FLOAT: rounded
+  EXPECT_EQ(geti(gl, GL_FOG_COORDINATE_SOURCE), GL_FOG_COORDINATE);
+  EXPECT_EQ(geti(gl, GL_FOG_DISTANCE_MODE_NV), GL_EYE_RADIAL_NV);
+  // The colour: clamped to [0, 1] when set (OSMesa's buffers are all fixed-point to Mesa), integers
+  // by INT_TO_FLOAT, read back as integers by FLOAT_TO_INT; glFogf passes (param, 0, 0, 0).
+  const GLfloat wild[4] = {2.0f, -1.0f, 0.25f, NAN};
+  gl.Fogfv(GL_FOG_COLOR, wild);
+  gl.GetFloatv(GL_FOG_COLOR, f);
+  EXPECT_EQ(f[0], 1.0f);
+  EXPECT_EQ(f[1], 0.0f);
+  EXPECT_EQ(f[2], 0.25f);
+  EXPECT_EQ(f[3], 0.0f);
+  const GLint ic[4] = {2147483647, 0, -2147483647 - 1, 1073741823};
+  gl.Fogiv(GL_FOG_COLOR, ic);
+  gl.GetFloatv(GL_FOG_COLOR, f);
+  EXPECT_EQ(f[0], 1.0f);
+  EXPECT_NEAR(f[1], 1.0 / 4294967294.0, 1e-12);
+  EXPECT_EQ(f[2], 0.0f);
+  EXPECT_NEAR(f[3], 0.5, 1e-7);
+  gl.Fogf(GL_FOG_COLOR, 0.5f);
+  gl.GetIntegerv(GL_FOG_COLOR, i);
+  EXPECT_EQ(i[0], 1073741823);  // FLOAT_TO_INT(0.5)
+  EXPECT_EQ(i[1], 0);
+  EXPECT_EQ(i[3], 0);
+  // glFogCoord sets the current fog coordinate, inside glBegin/glEnd too.
+  gl.FogCoordf(-2.5f);
+  EXPECT_EQ(getf(gl, GL_CURRENT_FOG_COORDINATE), -2.5f);
+  gl.Begin(GL_POINTS);
+  gl.FogCoordd(4.0);
+  gl.End();
+  EXPECT_EQ(getf(gl, GL_CURRENT_FOG_COORDINATE), 4.0f);
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+TEST(Fog, HintsAreStored) {
+  Context gl;
+  gl.Hint(GL_FOG_HINT, GL_NICEST);
+  gl.Hint(GL_PERSPECTIVE_CORRECTION_HINT, GL_FASTEST);
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(geti(gl, GL_FOG_HINT), GL_NICEST);
+  EXPECT_EQ(geti(gl, GL_PERSPECTIVE_CORRECTION_HINT), GL_FASTEST);
+  gl.Hint(GL_FOG_HINT, GL_FOG);  // the mode is checked first
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  gl.Hint(GL_FOG, GL_NICEST);
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_ENUM));
+  EXPECT_EQ(geti(gl, GL_FOG_HINT), GL_NICEST);
+}
+
+TEST(Fog, PushAndPopAttrib) {
+  Context gl;
+  gl.PushAttrib(GL_FOG_BIT | GL_HINT_BIT);
+  gl.Enable(GL_FOG);
+  gl.Fogi(GL_FOG_MODE, GL_EXP2);
+  gl.Fogf(GL_FOG_DENSITY, 0.25f);
+  gl.Fogf(GL_FOG_COLOR, 0.5f);
+  gl.Fogi(GL_FOG_COORDINATE_SOURCE, GL_FOG_COORDINATE);
+  gl.Hint(GL_FOG_HINT, GL_FASTEST);
+  gl.Hint(GL_GENERATE_MIPMAP_HINT, GL_NICEST);
+  gl.PopAttrib();
+  expectFogDefaults(gl);
+  // Mesa's pop leaves the coordinate source and the generate-mipmap hint alone (attrib.c).
+  EXPECT_EQ(geti(gl, GL_FOG_COORDINATE_SOURCE), GL_FOG_COORDINATE);
+  EXPECT_EQ(geti(gl, GL_GENERATE_MIPMAP_HINT), GL_NICEST);
+  // GL_ENABLE_BIT covers GL_FOG too.
+  gl.PushAttrib(GL_ENABLE_BIT);
+  gl.Enable(GL_FOG);
+  gl.PopAttrib();
+  EXPECT_FALSE(gl.IsEnabled(GL_FOG));
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// --- Polygon offset (GL 1.5 section 3.5.5, Mesa main/polygon.c) ---
+
+TEST(PolygonOffset, StateQueriesAndAttribGroups) {
+  Context gl;
+  GLboolean b[1];
+  EXPECT_EQ(getf(gl, GL_POLYGON_OFFSET_FACTOR), 0.0f);
+  EXPECT_EQ(getf(gl, GL_POLYGON_OFFSET_UNITS), 0.0f);
+  for (GLenum cap : {GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT}) {
+    EXPECT_FALSE(gl.IsEnabled(cap));
+    gl.Enable(cap);
+    gl.GetBooleanv(cap, b);
+    EXPECT_EQ(b[0], GL_TRUE);
+  }
+  gl.PolygonOffset(-1.5f, 1e30f);  // any float, no error
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(getf(gl, GL_POLYGON_OFFSET_FACTOR), -1.5f);
+  EXPECT_EQ(getf(gl, GL_POLYGON_OFFSET_UNITS), 1e30f);
+  gl.Begin(GL_TRIANGLES);
+  gl.PolygonOffset(2.0f, 2.0f);
+  gl.End();
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  EXPECT_EQ(getf(gl, GL_POLYGON_OFFSET_FACTOR), -1.5f);
+  gl.PushAttrib(GL_POLYGON_BIT);
+  gl.PolygonOffset(4.0f, 5.0f);
+  gl.Disable(GL_POLYGON_OFFSET_LINE);
+  gl.PopAttrib();
+  EXPECT_EQ(getf(gl, GL_POLYGON_OFFSET_FACTOR), -1.5f);
+  EXPECT_TRUE(gl.IsEnabled(GL_POLYGON_OFFSET_LINE));
+  gl.PushAttrib(GL_ENABLE_BIT);
+  gl.Disable(GL_POLYGON_OFFSET_FILL);
+  gl.Disable(GL_POLYGON_OFFSET_POINT);
+  gl.PopAttrib();
+  EXPECT_TRUE(gl.IsEnabled(GL_POLYGON_OFFSET_FILL));
+  EXPECT_TRUE(gl.IsEnabled(GL_POLYGON_OFFSET_POINT));
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
 }  // namespace

@@ -234,7 +234,7 @@ TEST(Get, ConversionRules) {
   gl.GetIntegerv(GL_DEPTH_BITS, iv);
   EXPECT_EQ(iv[0], 24);
   EXPECT_EQ(err(gl), static_cast<GLenum>(GL_NO_ERROR));
-  gl.GetIntegerv(GL_FOG_DENSITY, iv);  // valid, not tracked: GL_INVALID_ENUM and a warning
+  gl.GetIntegerv(GL_ACCUM_CLEAR_VALUE, iv);  // valid, not tracked: GL_INVALID_ENUM and a warning
   EXPECT_EQ(err(gl), static_cast<GLenum>(GL_INVALID_ENUM));
   gl.GetIntegerv(0x1234, iv);
   EXPECT_EQ(err(gl), static_cast<GLenum>(GL_INVALID_ENUM));

@@ -287,8 +287,8 @@ TEST(Lighting, SpecialisedKernelsMatchTheGeneralPathBitForBit) {
         b.w.push_back(1.0f);
       }
       VertexOutputs fast, general;
-      fast.resize(b.size(), true);
-      general.resize(b.size(), true);
+      fast.resize(b.size(), true, false);
+      general.resize(b.size(), true, false);
       transformVertices(ds, b, fast);
       transformVertices(ds, b, general);
       lightVertices(ds, b, fast);

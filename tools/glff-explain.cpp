@@ -202,7 +202,7 @@ int main(int argc, char** argv) {
   batch.b = {float(v.color[2])};
   batch.a = {float(v.color[3])};
   glff::VertexOutputs out;
-  out.resize(1, true);
+  out.resize(1, true, false);
   glff::transformVertices(ds, batch, out);
   glff::lightVertices(ds, batch, out);
   glff::clampColors(ds, out, 1);
