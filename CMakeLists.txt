@@ -30,7 +30,7 @@ target_include_directories(glff_options INTERFACE
 
 set(GLFF_SOURCES
   glff/api_arrays.cpp glff/api_attrib.cpp glff/api_fog.cpp glff/api_get.cpp glff/api_matrix.cpp glff/api_readpixels.cpp
-  glff/api_state.cpp glff/api_vertex.cpp glff/clip.cpp glff/context.cpp
+  glff/api_state.cpp glff/api_stipple.cpp glff/api_vertex.cpp glff/clip.cpp glff/context.cpp
   glff/framebuffer.cpp glff/lighting.cpp glff/matrix.cpp glff/mesa_rules.cpp
   glff/pipeline.cpp glff/raster.cpp glff/raster_points_lines.cpp glff/transform.cpp
   glff/unimplemented.cpp glff/validate.cpp)

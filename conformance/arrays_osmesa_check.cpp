@@ -969,6 +969,63 @@ int main(int argc, char** argv) {
         gl.PopAttrib();
         all("after enable pop");
       });
+    // glPolygonStipple / glGetPolygonStipple under unpack and pack modes: skip pixels (bit shifts),
+    // LSB first, row length, alignment, skip rows; the pack side writes into a pre-filled buffer.
+    {
+      int variant = 0;
+      for (int skip : {0, 3, 8, 13})
+        for (bool lsb : {false, true})
+          for (int rowLength : {0, 45})
+            for (int align : {1, 4, 8}) {
+              if ((variant++ % 2) && align == 8) continue;
+              R.run("polygon stipple skip " + std::to_string(skip) + (lsb ? " lsb" : "") + " row " +
+                        std::to_string(rowLength) + " align " + std::to_string(align),
+                    s8, [&](auto& gl, auto& r) {
+                      std::vector<GLubyte> in(4096), out(4096, 0x5a);
+                      for (size_t i = 0; i < in.size(); ++i) in[i] = static_cast<GLubyte>(i * 97 + (i >> 3) * 13 + 5);
+                      gl.PixelStorei(GL_UNPACK_SKIP_PIXELS, skip);
+                      gl.PixelStorei(GL_UNPACK_LSB_FIRST, lsb);
+                      gl.PixelStorei(GL_UNPACK_ROW_LENGTH, rowLength);
+                      gl.PixelStorei(GL_UNPACK_ALIGNMENT, align);
+                      gl.PixelStorei(GL_UNPACK_SKIP_ROWS, 2);
+                      gl.PolygonStipple(in.data());
+                      r.err("PolygonStipple");
+                      gl.GetPolygonStipple(out.data());
+                      r.bytes("default pack", out.data(), 160);
+                      gl.PixelStorei(GL_PACK_SKIP_PIXELS, (skip + 5) % 16);
+                      gl.PixelStorei(GL_PACK_LSB_FIRST, !lsb);
+                      gl.PixelStorei(GL_PACK_ROW_LENGTH, rowLength ? 0 : 37);
+                      gl.PixelStorei(GL_PACK_ALIGNMENT, align == 1 ? 2 : 1);
+                      gl.PixelStorei(GL_PACK_SKIP_ROWS, 1);
+                      std::fill(out.begin(), out.end(), 0xa5);
+                      gl.GetPolygonStipple(out.data());
+                      r.bytes("pack modes", out.data(), 400);
+                      r.err("GetPolygonStipple");
+                      gl.Enable(GL_POLYGON_STIPPLE);
+                      ortho(gl, 64, 64);
+                      gl.Rectf(3, 3, 61, 59);
+                      gl.Begin(GL_TRIANGLES);
+                      gl.PolygonStipple(in.data());
+                      gl.GetPolygonStipple(out.data());
+                      gl.End();
+                      r.err("inside Begin/End");
+                      r.get(GL_POLYGON_STIPPLE);
+                      gl.PushAttrib(GL_POLYGON_STIPPLE_BIT | GL_POLYGON_BIT);
+                      gl.Disable(GL_POLYGON_STIPPLE);
+                      gl.PixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+                      gl.PolygonStipple(in.data());
+                      gl.PopAttrib();
+                      r.get(GL_POLYGON_STIPPLE);
+                      std::fill(out.begin(), out.end(), 0);
+                      gl.PixelStorei(GL_PACK_SKIP_PIXELS, 0);
+                      gl.PixelStorei(GL_PACK_LSB_FIRST, 0);
+                      gl.PixelStorei(GL_PACK_ROW_LENGTH, 0);
+                      gl.PixelStorei(GL_PACK_SKIP_ROWS, 0);
+                      gl.GetPolygonStipple(out.data());
+                      r.bytes("after pop", out.data(), 128);
+                    });
+            }
+    }
     // Fog coordinate arrays: types, strides, and the three array paths.
     std::mt19937 rng(10);
     for (GLenum ft : {GL_FLOAT, GL_DOUBLE})

@@ -48,9 +48,9 @@ class Generator {
       case 24: {
         static const GLbitfield masks[] = {GL_LIGHTING_BIT, GL_ENABLE_BIT, GL_ALL_ATTRIB_BITS, GL_POLYGON_BIT | GL_DEPTH_BUFFER_BIT,
                                            GL_TRANSFORM_BIT | GL_VIEWPORT_BIT, GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT,
-                                           GL_FOG_BIT | GL_HINT_BIT};
-        const GLbitfield m = masks[pick(7)];
-        return CALL("PushAttrib", gl.PushAttrib(m));
+                                           GL_FOG_BIT | GL_HINT_BIT, GL_POLYGON_STIPPLE_BIT | GL_ENABLE_BIT};
+        const GLbitfield m = masks[pick(8)];
+        return CALL("PushAttrib " + std::to_string(m), gl.PushAttrib(m));
       }
       case 26: {
         static const GLenum pnames[] = {GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, GL_FOG_INDEX,
@@ -59,8 +59,9 @@ class Generator {
         const GLenum p = pnames[pick(8)];
         const GLint e = enums[pick(7)];
         const float v = pick(3) == 0 ? -val() : 4.0f * val();
-        if (pick(2)) return CALL("Fogi", gl.Fogi(p, e));
-        return CALL("Fogf", gl.Fogf(p, p == GL_FOG_MODE || p == GL_FOG_COORDINATE_SOURCE ? static_cast<float>(e) : v));
+        if (pick(2)) return CALL("Fogi " + std::to_string(p) + " " + std::to_string(e), gl.Fogi(p, e));
+        const float f = p == GL_FOG_MODE || p == GL_FOG_COORDINATE_SOURCE ? static_cast<float>(e) : v;
+        return CALL("Fogf " + std::to_string(p) + " " + std::to_string(f), gl.Fogf(p, f));
       }
       case 27: {
         const float v[4] = {val() + 0.5f, val() + 0.5f, val() + 0.5f, val()};
@@ -72,6 +73,12 @@ class Generator {
       }
       case 29: {
         const float f = 3.0f * val();
+        if (pick(4) == 0) {
+          std::array<GLubyte, 128> m;
+          const uint32_t seed = pick(1u << 30);
+          for (size_t i = 0; i < m.size(); ++i) m[i] = static_cast<GLubyte>((seed >> (i % 24)) * 131 + i * 7);
+          return CALL("PolygonStipple", gl.PolygonStipple(m.data()));
+        }
         if (pick(2)) return CALL("FogCoordf", gl.FogCoordf(f));
         const GLenum t = std::array<GLenum, 3>{GL_FOG_HINT, GL_LINE_SMOOTH_HINT, GL_FOG}[pick(3)];
         const GLenum m = std::array<GLenum, 4>{GL_NICEST, GL_FASTEST, GL_DONT_CARE, GL_FOG}[pick(4)];
@@ -114,7 +121,7 @@ class Generator {
       }
       case 7: {
         const GLenum m = std::array<GLenum, 5>{GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE, GL_COLOR, GL_MODELVIEW}[pick(5)];
-        return CALL("MatrixMode", gl.MatrixMode(m));
+        return CALL("MatrixMode " + std::to_string(m), gl.MatrixMode(m));
       }
       case 8: return CALL("PushMatrix", gl.PushMatrix());
       case 9: return CALL("PopMatrix", gl.PopMatrix());
@@ -181,7 +188,8 @@ class Generator {
   GLenum cap() {
     static const GLenum caps[] = {GL_LIGHTING, GL_LIGHT0, GL_LIGHT1, GL_COLOR_MATERIAL, GL_NORMALIZE,
                                   GL_RESCALE_NORMAL, GL_CULL_FACE, GL_DEPTH_TEST, 0x1234, GL_LIGHT0 + 8,
-                                  GL_FOG, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT};
+                                  GL_FOG, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT,
+                                  GL_POLYGON_STIPPLE};
     return caps[pick(sizeof caps / sizeof caps[0])];
   }
   GLenum light() { return pick(10) == 0 ? GL_LIGHT0 + 8 : GL_LIGHT0 + pick(8); }

@@ -13,7 +13,7 @@ Enables enablesOf(const ContextImpl& c) {
   Enables e{c.lighting.enabled, c.lighting.colorMaterialEnabled, c.lighting.normalize, c.lighting.rescaleNormal,
             c.polygon.cullEnabled, c.depth.test, c.scissor.enabled, c.dither, c.colorOps.blend,
             c.colorOps.alphaTest, c.fog.enabled, c.polygon.offsetFill, c.polygon.offsetLine,
-            c.polygon.offsetPoint, {}, c.storedCaps};
+            c.polygon.offsetPoint, c.polygon.stipple, {}, c.storedCaps};
   for (int i = 0; i < kMaxLights; ++i) e.lights[i] = c.lighting.lights[i].enabled;
   return e;
 }
@@ -37,6 +37,7 @@ void restoreEnables(ContextImpl& c, const Enables& e) {
   c.polygon.offsetFill = e.offsetFill;
   c.polygon.offsetLine = e.offsetLine;
   c.polygon.offsetPoint = e.offsetPoint;
+  c.polygon.stipple = e.polygonStipple;
   // Mesa 22.3 saves the per-light enables in the enable group but pop_enable_group never restores
   // them (attrib.c); the lighting group does.
   c.storedCaps = e.stored;
@@ -52,7 +53,8 @@ void Context::PushAttrib(GLbitfield mask) {
   if (mask & (GL_LIGHTING_BIT | GL_CURRENT_BIT)) c.materialPending = false;  // FLUSH_CURRENT (attrib.c)
   stack.push_back(AttribFrame{mask, c.current, enablesOf(c), c.lighting, c.matrixMode, c.lighting.normalize,
                         c.lighting.rescaleNormal, c.polygon, c.depth, c.colorOps, c.clearColor, c.dither,
-                        c.viewport, c.scissor, c.pointSize, c.lineWidth, c.fog, c.hints});
+                        c.viewport, c.scissor, c.pointSize, c.lineWidth, c.fog, c.hints,
+                              c.polygonStipple});
 }
 
 void Context::PopAttrib() {
@@ -64,10 +66,22 @@ void Context::PopAttrib() {
   const AttribFrame s = stack.back();
   stack.pop_back();
   const GLbitfield m = s.mask;
-  if (m & GL_CURRENT_BIT) c.current = s.current;
+  if (m & GL_CURRENT_BIT) {
+    // An attribute in the vbo module's vertex format keeps its value: vbo copies it back over the
+    // popped one at its next flush (vbo_exec_copy_to_current), before any draw or query reads it.
+    const Current now = c.current;
+    c.current = s.current;
+    const unsigned f = c.perVertexAttribs;
+    if (f & kAttrColor) c.current.color = now.color;
+    if (f & kAttrNormal) c.current.normal = now.normal;
+    if (f & kAttrSecondary) c.current.secondaryColor = now.secondaryColor;
+    if (f & kAttrFog) c.current.fogCoord = now.fogCoord;
+    if (f & kAttrEdge) c.current.edgeFlag = now.edgeFlag;
+  }
   // Mesa pops the enable group before the lighting group (attrib.c _mesa_PopAttrib).
   if (m & GL_ENABLE_BIT) restoreEnables(c, s.enables);
   if (m & GL_LIGHTING_BIT) {
+    if (c.modelview.top().isDirty()) c.modelview.top().analyse();  // before the per-light state (attrib.c)
     // Mesa restores the colour-material face and mode with _mesa_ColorMaterial (which flushes
     // current values) before it copies the saved materials back; a pending glMaterial that was
     // not flushed by then wins over the copy (attrib.c, vbo current values).
@@ -101,6 +115,7 @@ void Context::PopAttrib() {
     c.hints.generateMipmap = mipmap;
   }
   if (m & GL_POLYGON_BIT) c.polygon = s.polygon;
+  if (m & GL_POLYGON_STIPPLE_BIT) c.polygonStipple = s.polygonStipple;
   if (m & GL_DEPTH_BUFFER_BIT) c.depth = s.depth;
   if (m & GL_COLOR_BUFFER_BIT) {
     c.colorOps = s.colorOps;

@@ -40,7 +40,6 @@ const std::map<GLenum, const char*>& storedOnlyCaps() {
       {GL_MULTISAMPLE, "GL_MULTISAMPLE"},
       {GL_POINT_SMOOTH, "GL_POINT_SMOOTH"},
       {GL_POLYGON_SMOOTH, "GL_POLYGON_SMOOTH"},
-      {GL_POLYGON_STIPPLE, "GL_POLYGON_STIPPLE"},
       {GL_SAMPLE_ALPHA_TO_COVERAGE, "GL_SAMPLE_ALPHA_TO_COVERAGE"},
       {GL_SAMPLE_ALPHA_TO_ONE, "GL_SAMPLE_ALPHA_TO_ONE"},
       {GL_SAMPLE_COVERAGE, "GL_SAMPLE_COVERAGE"},
@@ -78,6 +77,7 @@ bool* capability(ContextImpl& c, GLenum cap) {
     case GL_POLYGON_OFFSET_FILL: return &c.polygon.offsetFill;
     case GL_POLYGON_OFFSET_LINE: return &c.polygon.offsetLine;
     case GL_POLYGON_OFFSET_POINT: return &c.polygon.offsetPoint;
+    case GL_POLYGON_STIPPLE: return &c.polygon.stipple;
   }
   if (storedOnlyCaps().count(cap)) return &c.storedCaps[cap];
   return nullptr;

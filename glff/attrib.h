@@ -10,7 +10,7 @@ namespace glff {
 // The enables GL_ENABLE_BIT covers, gathered so one copy can be saved and restored.
 struct Enables {
   bool lighting, colorMaterial, normalize, rescale, cull, depthTest, scissor, dither, blend, alphaTest, fog;
-  bool offsetFill, offsetLine, offsetPoint;
+  bool offsetFill, offsetLine, offsetPoint, polygonStipple;
   std::array<bool, kMaxLights> lights;
   std::map<GLenum, bool> stored;
 };
@@ -32,6 +32,7 @@ struct AttribFrame {
   float pointSize, lineWidth;
   Fog fog;
   Hints hints;
+  StipplePattern polygonStipple;
 };
 
 

@@ -28,6 +28,12 @@ namespace glff {
     }                                      \
   } while (0)
 
+inline StipplePattern filledStipple() {
+  StipplePattern p;
+  p.fill(0xffffffffu);
+  return p;
+}
+
 // VBO_MAX_PRIM (vbo.h): how many primitives Mesa's immediate mode collects before it draws.
 constexpr size_t kVboMaxPrims = 64;
 
@@ -43,6 +49,7 @@ struct ContextImpl {
   ColorOps colorOps;
   Fog fog;
   Hints hints;
+  StipplePattern polygonStipple = filledStipple();
   Current current;
   Vec4 clearColor{0, 0, 0, 0};
   bool dither = true;  // stored for glIsEnabled; neither llvmpipe nor softpipe dithers

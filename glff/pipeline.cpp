@@ -20,6 +20,7 @@
 // that lightVertices produced, or the constant current colour), shaded by shadeFragment and
 // converted in writeFragment.
 #include <cstring>
+#include <vector>
 
 #include "clip.h"
 #include "mesa_rules.h"
@@ -38,16 +39,21 @@ constexpr uint32_t kVsplitIndexedSegment = 1024;
 class Assembler {
  public:
   Assembler(const DerivedState& ds, const VertexBatch& in, const VertexOutputs& out, const RasterState& rs)
-      : ds_(ds), in_(in), out_(out), rs_(rs) {
+      : ds_(ds), in_(in), out_(out), rs_(rs), rsStippled_(rs) {
     for (int i = 0; i < 3; ++i) {
       window_.scale[i] = ds.vpScale[i];
       window_.translate[i] = ds.vpTranslate[i];
     }
+    rsStippled_.stippleLinesAndPoints = true;
   }
 
   // llvmpipe flushes the draw module at the end of every draw call (llvmpipe_draw_vbo): state the
   // pipeline stages keep from one triangle to the next starts again.
-  void flushDrawModule() { offsetChosen_ = false; }
+  void flushDrawModule() {
+    offsetChosen_ = false;
+    flushUnfilled(rs_);
+    stippleBound_ = false;
+  }
 
   void draw(const Primitive& p) {
     // vsplit segments: the first primitive's vertex count and the increment per primitive decide
@@ -110,6 +116,39 @@ class Assembler {
   // The draw module's offset stage: what its first triangle since the last flush chose.
   bool offsetChosen_ = false;
   float offsetFactor_ = 0.0f, offsetUnits_ = 0.0f;
+  // Polygon stipple and unfilled polygons: draw_pipe_pstipple.c binds its stipple shader at a draw's
+  // first filled triangle and restores the user's at the flush, and llvmpipe sets up what the vbuf
+  // stage buffered when that stage flushes, at each change of primitive type (draw_pipe_vbuf.c),
+  // with the shader bound then. So the run of unfilled edges or vertices just before that triangle
+  // is stippled too, and every one after it; until it comes they wait in unfilled_.
+  RasterState rsStippled_;
+  bool stippleBound_ = false;
+  struct UnfilledPrim {
+    bool line;
+    ClipVertex a, b;
+  };
+  std::vector<UnfilledPrim> unfilled_;
+
+  void rasterUnfilled(const RasterState& rs, const UnfilledPrim& u) {
+    if (u.line) rasterLine(rs, u.a, u.b);
+    else rasterPoint(rs, u.a);
+  }
+  void flushUnfilled(const RasterState& rs) {
+    for (const UnfilledPrim& u : unfilled_) rasterUnfilled(rs, u);
+    unfilled_.clear();
+  }
+  void emitUnfilled(bool line, const ClipVertex& a, const ClipVertex& b) {
+    const UnfilledPrim u{line, a, b};
+    if (!rs_.polyStipple || stippleBound_) return rasterUnfilled(stippleBound_ ? rsStippled_ : rs_, u);
+    if (!unfilled_.empty() && unfilled_.back().line != line) flushUnfilled(rs_);
+    unfilled_.push_back(u);
+  }
+  // A filled triangle reaches the pstipple stage.
+  void bindStipple() {
+    if (!rs_.polyStipple || stippleBound_) return;
+    stippleBound_ = true;
+    flushUnfilled(rsStippled_);
+  }
 
   uint32_t index(uint32_t base, uint32_t i) const { return remap_ ? remap_[base + i] : base + i; }
 
@@ -134,8 +173,9 @@ class Assembler {
   // One primitive run: the direct path (lp_setup_vbuf.c) or the draw pipeline
   // (draw_decompose_tmp.h), which decompose quads differently.
   void run(GLenum mode, uint32_t b, uint32_t n, bool pipeline) {
-    // Unfilled polygons always go through the draw pipeline (draw_need_pipeline).
-    if (mode >= GL_TRIANGLES) pipeline |= rs_.unfilled;
+    // Unfilled polygons, polygon stipple, and offset or two-sided colour done by the draw module send
+    // every triangle through the draw pipeline (draw_need_pipeline).
+    if (mode >= GL_TRIANGLES) pipeline |= rs_.trianglePipeline;
     // Edge flags of each decomposed triangle (bit i: edge v_i -> v_i+1 is a polygon edge), as
     // draw_decompose_tmp.h sets them; only unfilled polygons read them.
     constexpr unsigned kE0 = 1, kE1 = 2, kE2 = 4;
@@ -238,68 +278,65 @@ class Assembler {
         return;  // zero area counts as back-facing
       }
     }
-    if (!rs_.unfilled) {
+    if (!rs_.drawStages) {
       rasterTriangle(rs_, a, b, c, prov, /*setupFtz=*/false);
       return;
     }
-    if (!rs_.drawOffset) {
-      unfilledTriangle(a, b, c, prov, edges, det);
-      return;
-    }
-    // The offset stage (draw_pipe_offset.c) works on copies of the vertices. Its first triangle
-    // after a flush picks the factor and units for all that follow, by that triangle's polygon
-    // mode and the enable for it, zero when off; every triangle then has its z moved by the offset
-    // and saturated, even by a zero offset.
-    if (!offsetChosen_) {
-      const bool ccw = det < 0.0f;
-      const GLenum mode = rs_.modeFront != rs_.modeBack && ccw != rs_.frontCcw ? rs_.modeBack : rs_.modeFront;
-      const bool on = mode == GL_FILL ? rs_.offsetFill : mode == GL_LINE ? rs_.offsetLine : rs_.offsetPoint;
-      offsetFactor_ = on ? rs_.offsetFactor : 0.0f;
-      offsetUnits_ = on ? rs_.offsetUnits : 0.0f;
-      offsetChosen_ = true;
-    }
-    ClipVertex v[3] = {a, b, c};
-    const float z = mesa::drawDepthOffset(a.win, b.win, c.win, det, offsetFactor_, offsetUnits_);
-    for (ClipVertex& x : v) x.win[2] = mesa::saturate(x.win[2] + z);
-    unfilledTriangle(v[0], v[1], v[2], prov, edges, det);
+    drawStagesTriangle(a, b, c, prov, edges, det);
   }
 
-  void unfilledTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, const ClipVertex& prov,
-                        unsigned edges, float det) {
+  // The draw module's stages after the cull stage, on copies of the vertices: twoside, offset,
+  // flatshade, unfilled (draw_pipe_validate.c validate_pipeline builds them in this order).
+  void drawStagesTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, const ClipVertex& prov,
+                          unsigned edges, float det) {
     ClipVertex v[3] = {a, b, c};
+    ClipVertex p = prov;
     // twoside: back-facing by the float determinant (det * sign < 0, sign -1 for CCW fronts;
     // zero counts as front), the back colours replace the front ones.
-    if (rs_.twoSide && det * (rs_.frontCcw ? -1.0f : 1.0f) < 0.0f)
-      for (ClipVertex& x : v) {
-        std::memcpy(x.color[kFrontPrimary], x.color[kBackPrimary], sizeof x.color[0]);
-        std::memcpy(x.color[kFrontSecondary], x.color[kBackSecondary], sizeof x.color[0]);
+    if (rs_.drawTwoSide && det * (rs_.frontCcw ? -1.0f : 1.0f) < 0.0f)
+      for (ClipVertex* x : {&v[0], &v[1], &v[2], &p}) {
+        std::memcpy(x->color[kFrontPrimary], x->color[kBackPrimary], sizeof x->color[0]);
+        std::memcpy(x->color[kFrontSecondary], x->color[kBackSecondary], sizeof x->color[0]);
       }
-    // flatshade: every vertex takes the provoking vertex's colours (after twoside).
-    if (rs_.flat) {
-      ClipVertex p = prov;
-      if (rs_.twoSide && det * (rs_.frontCcw ? -1.0f : 1.0f) < 0.0f) {
-        std::memcpy(p.color[kFrontPrimary], p.color[kBackPrimary], sizeof p.color[0]);
-        std::memcpy(p.color[kFrontSecondary], p.color[kBackSecondary], sizeof p.color[0]);
+    // offset (draw_pipe_offset.c): its first triangle after a flush picks the factor and units for
+    // all that follow, by that triangle's polygon mode and the enable for it, zero when off; every
+    // triangle then has its z moved by the offset and saturated, even by a zero offset.
+    if (rs_.drawOffset) {
+      if (!offsetChosen_) {
+        const bool ccw = det < 0.0f;
+        const GLenum mode = rs_.modeFront != rs_.modeBack && ccw != rs_.frontCcw ? rs_.modeBack : rs_.modeFront;
+        const bool on = mode == GL_FILL ? rs_.offsetFill : mode == GL_LINE ? rs_.offsetLine : rs_.offsetPoint;
+        offsetFactor_ = on ? rs_.offsetFactor : 0.0f;
+        offsetUnits_ = on ? rs_.offsetUnits : 0.0f;
+        offsetChosen_ = true;
       }
-      for (ClipVertex& x : v) std::memcpy(x.color, p.color, sizeof x.color);
+      const float z = mesa::drawDepthOffset(a.win, b.win, c.win, det, offsetFactor_, offsetUnits_);
+      for (ClipVertex& x : v) x.win[2] = mesa::saturate(x.win[2] + z);
     }
-    // The mode: det < 0 is counter-clockwise; zero area takes the back face's mode.
+    // flatshade: every vertex takes the provoking vertex's colours (after twoside).
+    if (rs_.drawFlatshade && rs_.flat)
+      for (ClipVertex& x : v) std::memcpy(x.color, p.color, sizeof x.color);
+    if (!rs_.unfilled) {
+      bindStipple();
+      rasterTriangle(rs_, v[0], v[1], v[2], p, /*setupFtz=*/false);
+      return;
+    }
+    // unfilled: det < 0 is counter-clockwise; zero area takes the back face's mode.
     const bool front = det != 0.0f && ((det < 0.0f) == rs_.frontCcw);
     const GLenum mode = front ? rs_.modeFront : rs_.modeBack;
     if (mode == GL_FILL) {
-      RasterState filled = rs_;
-      filled.twoSide = false;  // draw's twoside stage has already chosen the colours
-      rasterTriangle(filled, v[0], v[1], v[2], v[2], /*setupFtz=*/false);
+      bindStipple();
+      rasterTriangle(rs_, v[0], v[1], v[2], v[2], /*setupFtz=*/false);
     } else if (mode == GL_LINE) {
       // Each edge needs its polygon-edge flag and its start vertex's edge flag; the order and
       // direction (2->0, 0->1, 1->2) decide the diamond rule and the interpolation base.
-      if ((edges & 4) && v[2].edgeflag) rasterLine(rs_, v[2], v[0]);
-      if ((edges & 1) && v[0].edgeflag) rasterLine(rs_, v[0], v[1]);
-      if ((edges & 2) && v[1].edgeflag) rasterLine(rs_, v[1], v[2]);
+      if ((edges & 4) && v[2].edgeflag) emitUnfilled(true, v[2], v[0]);
+      if ((edges & 1) && v[0].edgeflag) emitUnfilled(true, v[0], v[1]);
+      if ((edges & 2) && v[1].edgeflag) emitUnfilled(true, v[1], v[2]);
     } else {
-      if ((edges & 1) && v[0].edgeflag) rasterPoint(rs_, v[0]);
-      if ((edges & 2) && v[1].edgeflag) rasterPoint(rs_, v[1]);
-      if ((edges & 4) && v[2].edgeflag) rasterPoint(rs_, v[2]);
+      if ((edges & 1) && v[0].edgeflag) emitUnfilled(false, v[0], v[0]);
+      if ((edges & 2) && v[1].edgeflag) emitUnfilled(false, v[1], v[1]);
+      if ((edges & 4) && v[2].edgeflag) emitUnfilled(false, v[2], v[2]);
     }
   }
 
@@ -366,6 +403,7 @@ void drawBatch(ContextImpl& ctx) {
     lastMode = p.mode;
     assembler.draw(p);
   }
+  assembler.flushDrawModule();
   batch.clear();
 }
 

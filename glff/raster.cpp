@@ -35,7 +35,7 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
   rs.cullEnabled = ctx.polygon.cullEnabled;
   rs.cullFace = ctx.polygon.cullFace;
   rs.frontCcw = ctx.polygon.frontFace == GL_CCW;
-  rs.twoSide = ds.key.enabled && ds.key.twoSide;
+  const bool twoSided = ds.key.enabled && ds.key.twoSide;
   rs.flat = ds.flat;
   rs.colorSum = ds.colorSum;
   rs.constantColor = !ds.key.enabled && !(ctx.perVertexAttribs & kAttrColor);
@@ -51,6 +51,16 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
   if (rs.cullEnabled && rs.cullFace == GL_BACK) rs.modeBack = rs.modeFront;
   if (rs.cullEnabled && rs.cullFace == GL_FRONT) rs.modeFront = rs.modeBack;
   rs.unfilled = rs.modeFront != GL_FILL || rs.modeBack != GL_FILL;
+  rs.polyStipple = ctx.polygon.stipple;
+  if (rs.polyStipple) {
+    // st_update_polygon_stipple: invert_stipple by the framebuffer height.
+    for (int i = 0; i < 32; ++i) rs.stippleRows[i] = ctx.polygonStipple[(ctx.fb.height - 1 - i) & 31];
+  }
+  rs.drawStages = rs.unfilled || rs.polyStipple;
+  rs.twoSide = twoSided && !rs.drawStages;
+  rs.drawTwoSide = twoSided && rs.drawStages;
+  rs.drawFlatshade = rs.unfilled;
+  rs.trianglePipeline = rs.drawStages && (rs.unfilled || rs.polyStipple || ctx.polygon.anyOffset() || rs.drawTwoSide);
 
   rs.fog = ds.fogSource != FogSource::None;
   if (rs.fog) {
@@ -68,7 +78,7 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
   const Polygon& poly = ctx.polygon;
   if (poly.anyOffset()) {
     rs.offsetFactor = poly.offsetFactor;
-    if (rs.unfilled) {
+    if (rs.drawStages) {
       // The stage converts the units inside draw_vbo, under flush-to-zero (this caller has set it).
       rs.offsetUnits = mesa::offsetUnits(poly.offsetUnits, ctx.fb.depthBits);
       rs.drawOffset = true;
@@ -211,7 +221,7 @@ template <bool Fma>
     int64_t row[3];
     for (int i = 0; i < 3; ++i) row[i] = e[i].c - e[i].dcdx * one * bx0 + e[i].dcdy * one * py;
     for (int px = bx0; px < bx1; ++px) {
-      if (row[0] > 0 && row[1] > 0 && row[2] > 0) {
+      if (row[0] > 0 && row[1] > 0 && row[2] > 0 && (!rs.polyStipple || rs.stippleKeeps(px, py))) {
         Fragment f;
         f.x = px;
         f.y = py;

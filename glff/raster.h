@@ -31,9 +31,23 @@ struct RasterState {
   float pointSize = 1.0f;
   float lineWidth = 1.0f;
   // glPolygonMode per face after st's rule that a culled face takes the other face's mode
-  // (st_atom_rasterizer.c); `unfilled` when either is not GL_FILL, which forces the draw pipeline.
+  // (st_atom_rasterizer.c); `unfilled` when either is not GL_FILL.
   GLenum modeFront = GL_FILL, modeBack = GL_FILL;
   bool unfilled = false;
+  // llvmpipe's need_pipeline (lp_state_rasterizer.c): with an unfilled mode or polygon stipple the
+  // draw module does two-sided colour, polygon offset and the stages after them, not llvmpipe's
+  // setup. trianglePipeline: triangles then all go through the draw pipeline (draw_need_pipeline).
+  bool drawStages = false;
+  bool trianglePipeline = false;
+  bool drawTwoSide = false;    // the twoside stage, by the float determinant (draw_pipe_twoside.c)
+  bool drawFlatshade = false;  // the flatshade stage (validate_pipeline's precalc_flat)
+  // Polygon stipple: rows in gallium order (st inverts them for the Y_0_TOP buffer), bit 31 the
+  // leftmost pixel of each 32; draw's pstipple stage kills the other fragments of filled polygons.
+  bool polyStipple = false;
+  uint32_t stippleRows[32] = {};
+  // The pstipple stage's shader is bound, so lines and points are stippled too (see Assembler).
+  bool stippleLinesAndPoints = false;
+  bool stippleKeeps(int px, int py) const { return (stippleRows[py & 31] << (px & 31)) & 0x80000000u; }
   // Fog in the fragment program (fragment_shader.h).
   bool fog = false;
   mesa::FogMode fogMode = mesa::FogMode::Exp;

@@ -19,6 +19,7 @@ struct LinePlane {
 
 void shadeAndWrite(const RasterState& rs, int px, int py, float z, const float* color, float fogCoord) {
   if (px < rs.x0 || px >= rs.x1 || py < rs.y0 || py >= rs.y1) return;
+  if (rs.stippleLinesAndPoints && !rs.stippleKeeps(px, py)) return;
   Fragment f;
   f.x = px;
   f.y = py;

@@ -101,7 +101,12 @@ struct Polygon {
   float offsetUnits = 0;
   bool offsetFill = false, offsetLine = false, offsetPoint = false;
   bool anyOffset() const { return offsetFill || offsetLine || offsetPoint; }
+  bool stipple = false;  // GL_POLYGON_STIPPLE (Mesa keeps it in the polygon group)
 };
+
+// glPolygonStipple's pattern: 32 rows from the bottom of the window, bit 31 the leftmost pixel
+// (Mesa's ctx->PolygonStipple, all ones at first).
+using StipplePattern = std::array<uint32_t, 32>;
 
 // Fog (GL 1.5 section 3.10, table 6.12), with NV_fog_distance's mode, which Mesa accepts too.
 struct Fog {

@@ -323,5 +323,50 @@ TEST(PolygonOffset, StateQueriesAndAttribGroups) {
   EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+
+// --- Polygon stipple (GL 1.5 section 3.5.2; Mesa main/polygon.c, main/pack.c) ---
+
+TEST(PolygonStipple, PatternRoundTripsThroughThePixelStoreModes) {
+  Context gl;
+  GLubyte out[128];
+  EXPECT_FALSE(gl.IsEnabled(GL_POLYGON_STIPPLE));
+  gl.GetPolygonStipple(out);
+  for (GLubyte b : out) EXPECT_EQ(b, 0xff);  // initially all ones
+  GLubyte in[128];
+  for (int i = 0; i < 128; ++i) in[i] = static_cast<GLubyte>(i * 29 + 3);
+  gl.PolygonStipple(in);
+  gl.GetPolygonStipple(out);
+  for (int i = 0; i < 128; ++i) EXPECT_EQ(out[i], in[i]);
+  // GL_UNPACK_LSB_FIRST reverses the bits of every byte; GL_PACK_LSB_FIRST reverses them back.
+  gl.PixelStorei(GL_UNPACK_LSB_FIRST, 1);
+  gl.PolygonStipple(in);
+  gl.PixelStorei(GL_PACK_LSB_FIRST, 1);
+  gl.GetPolygonStipple(out);
+  for (int i = 0; i < 128; ++i) EXPECT_EQ(out[i], in[i]);
+  gl.PixelStorei(GL_PACK_LSB_FIRST, 0);
+  gl.GetPolygonStipple(out);
+  EXPECT_EQ(out[1], 0x04);  // in[1] = 0x20 read LSB first is 0x04
+  // A skip of 4 pixels moves every row 4 bits along.
+  gl.PixelStorei(GL_UNPACK_LSB_FIRST, 0);
+  gl.PixelStorei(GL_UNPACK_SKIP_PIXELS, 4);
+  GLubyte shifted[160] = {};
+  for (int row = 0; row < 32; ++row) shifted[row * 4] = 0x0f;  // row length 32: 4 bytes a row
+  gl.PolygonStipple(shifted);
+  gl.GetPolygonStipple(out);
+  EXPECT_EQ(out[0], 0xf0);
+  EXPECT_EQ(out[1], 0x00);
+  gl.Begin(GL_POINTS);
+  gl.PolygonStipple(in);
+  gl.End();
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
+  gl.PushAttrib(GL_POLYGON_STIPPLE_BIT);
+  gl.PixelStorei(GL_UNPACK_SKIP_PIXELS, 0);
+  gl.PolygonStipple(in);
+  gl.PopAttrib();
+  gl.GetPolygonStipple(out);
+  EXPECT_EQ(out[0], 0xf0);
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 }  // namespace
 }  // namespace glff
