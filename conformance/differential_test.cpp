@@ -62,39 +62,72 @@ class Generator {
   bool calledInList_ = false;  // the list being compiled calls another
 
   Call any() {
-    switch (pick(33)) {
+    switch (pick(37)) {
       // Display lists: names 0 (invalid) to 3, both modes and a bad one; nesting, deletion.
-      case 26: {
+      case 30: {
         const GLuint n = pick(4);
         const GLenum m = std::array<GLenum, 4>{GL_COMPILE, GL_COMPILE_AND_EXECUTE, GL_COMPILE, GL_FRONT}[pick(4)];
         Call c = CALL("NewList " + std::to_string(n) + (m == GL_COMPILE_AND_EXECUTE ? " C&E" : ""), gl.NewList(n, m));
         c.listMode = m;
         return c;
       }
-      case 27: case 28: return CALL("EndList", gl.EndList());
-      case 29: {
+      case 31: case 32: return CALL("EndList", gl.EndList());
+      case 33: {
         const GLuint n = pick(4);
         return CALL("CallList " + std::to_string(n), gl.CallList(n));
       }
-      case 30: {
+      case 34: {
         const std::array<GLubyte, 3> names{GLubyte(pick(4)), GLubyte(pick(4)), GLubyte(pick(4))};
         const GLenum t = pick(6) == 0 ? GL_DOUBLE : GL_UNSIGNED_BYTE;
         return CALL("CallLists " + std::to_string(names[0]) + std::to_string(names[1]) + std::to_string(names[2]) + (t == GL_DOUBLE ? " double" : ""), gl.CallLists(3, t, names.data()));
       }
-      case 31: {
+      case 35: {
         const GLuint n = pick(4);
         const GLsizei r = pick(6) == 0 ? -1 : static_cast<GLsizei>(pick(3));
         return CALL("DeleteLists", gl.DeleteLists(n, r));
       }
-      case 32: {
+      case 36: {
         const GLuint b = pick(2);
         return CALL("ListBase " + std::to_string(b), gl.ListBase(b));
       }
       case 24: {
         static const GLbitfield masks[] = {GL_LIGHTING_BIT, GL_ENABLE_BIT, GL_ALL_ATTRIB_BITS, GL_POLYGON_BIT | GL_DEPTH_BUFFER_BIT,
-                                           GL_TRANSFORM_BIT | GL_VIEWPORT_BIT, GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT};
-        const GLbitfield m = masks[pick(6)];
-        return CALL("PushAttrib", gl.PushAttrib(m));
+                                           GL_TRANSFORM_BIT | GL_VIEWPORT_BIT, GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT,
+                                           GL_FOG_BIT | GL_HINT_BIT, GL_POLYGON_STIPPLE_BIT | GL_ENABLE_BIT};
+        const GLbitfield m = masks[pick(8)];
+        return CALL("PushAttrib " + std::to_string(m), gl.PushAttrib(m));
+      }
+      case 26: {
+        static const GLenum pnames[] = {GL_FOG_MODE, GL_FOG_DENSITY, GL_FOG_START, GL_FOG_END, GL_FOG_INDEX,
+                                        GL_FOG_COORDINATE_SOURCE, GL_FOG_COLOR, GL_FOG_BIT};
+        static const GLint enums[] = {GL_LINEAR, GL_EXP, GL_EXP2, GL_FOG_COORDINATE, GL_FRAGMENT_DEPTH, GL_LINE, 3};
+        const GLenum p = pnames[pick(8)];
+        const GLint e = enums[pick(7)];
+        const float v = pick(3) == 0 ? -val() : 4.0f * val();
+        if (pick(2)) return CALL("Fogi " + std::to_string(p) + " " + std::to_string(e), gl.Fogi(p, e));
+        const float f = p == GL_FOG_MODE || p == GL_FOG_COORDINATE_SOURCE ? static_cast<float>(e) : v;
+        return CALL("Fogf " + std::to_string(p) + " " + std::to_string(f), gl.Fogf(p, f));
+      }
+      case 27: {
+        const float v[4] = {val() + 0.5f, val() + 0.5f, val() + 0.5f, val()};
+        return CALL("Fogfv colour", gl.Fogfv(GL_FOG_COLOR, v));
+      }
+      case 28: {
+        const float f = 3.0f * val(), u = pick(3) == 0 ? 0.0f : 1000.0f * val();
+        return CALL("PolygonOffset", gl.PolygonOffset(f, u));
+      }
+      case 29: {
+        const float f = 3.0f * val();
+        if (pick(4) == 0) {
+          std::array<GLubyte, 128> m;
+          const uint32_t seed = pick(1u << 30);
+          for (size_t i = 0; i < m.size(); ++i) m[i] = static_cast<GLubyte>((seed >> (i % 24)) * 131 + i * 7);
+          return CALL("PolygonStipple", gl.PolygonStipple(m.data()));
+        }
+        if (pick(2)) return CALL("FogCoordf", gl.FogCoordf(f));
+        const GLenum t = std::array<GLenum, 3>{GL_FOG_HINT, GL_LINE_SMOOTH_HINT, GL_FOG}[pick(3)];
+        const GLenum m = std::array<GLenum, 4>{GL_NICEST, GL_FASTEST, GL_DONT_CARE, GL_FOG}[pick(4)];
+        return CALL("Hint", gl.Hint(t, m));
       }
       case 25: return CALL("PopAttrib", gl.PopAttrib());
       case 0: {
@@ -133,7 +166,7 @@ class Generator {
       }
       case 7: {
         const GLenum m = std::array<GLenum, 5>{GL_MODELVIEW, GL_PROJECTION, GL_TEXTURE, GL_COLOR, GL_MODELVIEW}[pick(5)];
-        return CALL("MatrixMode", gl.MatrixMode(m));
+        return CALL("MatrixMode " + std::to_string(m), gl.MatrixMode(m));
       }
       case 8: return CALL("PushMatrix", gl.PushMatrix());
       case 9: return CALL("PopMatrix", gl.PopMatrix());
@@ -199,7 +232,9 @@ class Generator {
   float val() { return std::uniform_real_distribution<float>(-1, 1)(rng_); }
   GLenum cap() {
     static const GLenum caps[] = {GL_LIGHTING, GL_LIGHT0, GL_LIGHT1, GL_COLOR_MATERIAL, GL_NORMALIZE,
-                                  GL_RESCALE_NORMAL, GL_CULL_FACE, GL_DEPTH_TEST, 0x1234, GL_LIGHT0 + 8};
+                                  GL_RESCALE_NORMAL, GL_CULL_FACE, GL_DEPTH_TEST, 0x1234, GL_LIGHT0 + 8,
+                                  GL_FOG, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT,
+                                  GL_POLYGON_STIPPLE};
     return caps[pick(sizeof caps / sizeof caps[0])];
   }
   GLenum light() { return pick(10) == 0 ? GL_LIGHT0 + 8 : GL_LIGHT0 + pick(8); }

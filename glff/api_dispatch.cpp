@@ -46,7 +46,8 @@ constexpr ListKind listKind(std::string_view n) {
       "DrawArrays", "DrawElements", "DrawRangeElements", "CallList", "CallLists",
       "Lightfv", "Lightiv", "LightModelfv", "LightModeliv", "LoadMatrixf", "LoadMatrixd", "MultMatrixf",
       "MultMatrixd", "LoadTransposeMatrixf", "LoadTransposeMatrixd", "MultTransposeMatrixf",
-      "MultTransposeMatrixd", "Fogfv", "Fogiv"};
+      "MultTransposeMatrixd", "Fogfv", "Fogiv", "PolygonStipple", "FogCoordf", "FogCoordfv", "FogCoordd",
+      "FogCoorddv"};
   for (std::string_view v : kVertex)
     if (n == v) return ListKind::SelfCompiled;
   return ListKind::Command;
@@ -56,7 +57,7 @@ constexpr ListKind listKind(std::string_view n) {
 // implement, whose replay only reports so); any other command there is a compile-time
 // GL_INVALID_OPERATION (ASSERT_OUTSIDE_SAVE_BEGIN_END_AND_FLUSH).
 constexpr bool allowedInsideBeginEnd(std::string_view n) {
-  for (std::string_view p : {"TexCoord", "MultiTexCoord", "Index", "FogCoord", "EvalCoord", "EvalPoint"})
+  for (std::string_view p : {"TexCoord", "MultiTexCoord", "Index", "EvalCoord", "EvalPoint"})
     if (startsWith(n, p) && n.size() > p.size() && (isDigit(n[p.size()]) || n[p.size()] == 'f' ||
                                                     n[p.size()] == 'd' || n[p.size()] == 's' ||
                                                     n[p.size()] == 'i' || n[p.size()] == 'u'))

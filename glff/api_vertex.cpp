@@ -18,24 +18,29 @@ using mesa::uintToFloat;
 
 }  // namespace
 
-// An attribute call joins Mesa's vertex format (vbo_exec_fixup_vertex). One not yet in it makes
-// Mesa draw the pending vertices first (vbo_exec_wrap_upgrade_vertex); outside glBegin/glEnd,
-// after more than 8 of them, the format then restarts with this attribute alone. Inside, the
-// pending primitive goes on in the new format (glff does not split it; it only ends merging).
+// An attribute call joins the vertex format (vbo_exec_fixup_vertex). A new attribute makes Mesa
+// draw the pending vertices first (vbo_exec_wrap_upgrade_vertex): inside glBegin/glEnd that ends
+// merging (glff does not split the open primitive); outside, after more than 8 vertices, the
+// format starts again with the new attribute alone ("isolate attributes received outside
+// begin/end"), otherwise it keeps what it had.
 void upgradeFormat(ContextImpl& c) {
   if (c.insideBeginEnd) {
     c.mergeable = false;
-  } else if (c.batch.size() > 0) {
-    const bool restart = c.batch.size() > 8;
+    c.mergeWithPrevious = false;
+  } else {
+    const uint32_t pending = c.batch.size();
     c.drawPending();
-    if (restart) c.execFormat = 0;
+    if (pending > 8) {
+      c.perVertexAttribs = 0;
+      c.formatHasPosition = false;
+    }
   }
 }
 
 void noteAttrib(ContextImpl& c, unsigned bit) {
-  if (c.execFormat & bit) return;
+  if (c.perVertexAttribs & bit) return;
   upgradeFormat(c);
-  c.execFormat |= bit;
+  c.perVertexAttribs |= bit;
 }
 
 namespace {
@@ -62,6 +67,12 @@ void setSecondary(ContextImpl& c, float r, float g, float b) {
   c.current.secondaryColor = {r, g, b, 1.0f};
 }
 
+void setFogCoord(ContextImpl& c, float f) {
+  if (!listCompileAttrib(c, kAttribFog, &f, [=](Context& x) { x.FogCoordf(f); })) return;
+  noteAttrib(c, kAttribFog);
+  c.current.fogCoord = f;
+}
+
 void vertex(ContextImpl& c, float x, float y, float z, float w) {
   if (listRecording(c)) {
     const float pos[4] = {x, y, z, w};
@@ -71,25 +82,22 @@ void vertex(ContextImpl& c, float x, float y, float z, float w) {
   }
   // Outside glBegin/glEnd a vertex only sets the current position (Mesa records no error).
   if (!c.insideBeginEnd) return;
+  c.formatHasPosition = true;
   const float pos[4] = {x, y, z, w};
-  c.execFormat |= kAttribPosition;
   appendVertex(c, pos, c.current.normal.data(), c.current.color.data(), c.current.secondaryColor.data(),
-               c.current.edgeFlag);
-  // The vertex carries the format's material values; a batch that did not have one yet (drawn
-  // and cleared while the format stayed) starts it at this vertex's value.
+               c.current.fogCoord, c.current.edgeFlag);
+  // The vertex carries the format's material values.
   VertexBatch& b = c.batch;
-  if ((c.execFormat | b.varying) & kAttribMaterials) {
+  if (c.perVertexAttribs & kAttribMaterials) {
     for (int i = 0; i < kMaterialAttribs; ++i) {
-      if (!((c.execFormat | b.varying) & (kAttribMaterial0 << i))) continue;
-      if (!(c.execFormat & (kAttribMaterial0 << i))) c.addMaterialToFormat(i);  // keeps the batch whole
+      if (!(c.perVertexAttribs & (kAttribMaterial0 << i))) continue;
       for (int ch = 0; ch < 4; ++ch) {
         std::vector<float>& m = b.mat[i][ch];
-        m.resize(b.size() - 1, c.execMaterial[i][ch]);
+        m.resize(b.size() - 1, c.execMaterial[i][ch]);  // keeps the arrays whole in any case
         m.push_back(c.execMaterial[i][ch]);
       }
     }
   }
-  b.varying |= c.execFormat & (kAttribColor | kAttribMaterials);
 }
 
 // vbo_merge_draws: only these modes merge, and only after a complete last primitive.
@@ -107,7 +115,7 @@ bool canMerge(const Primitive& p, GLenum mode) {
 }  // namespace
 
 void appendVertex(ContextImpl& c, const float pos[4], const float normal[3], const float color[4],
-                  const float secondary[3], bool edgeFlag) {
+                  const float secondary[3], float fogCoord, bool edgeFlag) {
   VertexBatch& b = c.batch;
   b.x.push_back(pos[0]);
   b.y.push_back(pos[1]);
@@ -123,6 +131,7 @@ void appendVertex(ContextImpl& c, const float pos[4], const float normal[3], con
   b.sr.push_back(secondary[0]);
   b.sg.push_back(secondary[1]);
   b.sb.push_back(secondary[2]);
+  b.fog.push_back(fogCoord);
   b.edge.push_back(edgeFlag ? 1 : 0);
   b.prims.back().count++;
 }
@@ -149,19 +158,18 @@ void Context::exec_Begin(GLenum mode) {
     c.setError(GL_INVALID_ENUM);
     return;
   }
-  // Attributes given since the format was reset but before any vertex are not made per-vertex:
-  // the format restarts (vbo_exec Begin's "isolate attributes occurring outside begin/end").
-  if (c.execFormat && !(c.execFormat & kAttribPosition)) {
-    c.drawPending();  // FLUSH_STORED_VERTICES: primitives without vertices, if any
-    c.execFormat = 0;
-    c.batch.varying = 0;
+  // _mesa_Begin: a format of attributes without a position (all set outside glBegin/glEnd) starts
+  // again, so those attributes are constants to the draw.
+  if (c.perVertexAttribs != 0 && !c.formatHasPosition) {
+    c.perVertexAttribs = 0;
+    c.storedVertices = false;
   }
   c.insideBeginEnd = true;
-  c.immediatePending = true;
   c.beginMode = mode;
-  VertexBatch& b = c.batch;
-  if (c.mergeable && !b.prims.empty() && canMerge(b.prims.back(), mode)) return;
-  b.prims.push_back(Primitive{mode, b.size(), 0, false});
+  // Whether the previous primitive may still take this one in at glEnd: nothing flushed or changed
+  // the vertex format since it ended.
+  c.mergeWithPrevious = c.mergeable && !c.batch.prims.empty();
+  c.batch.prims.push_back(Primitive{mode, c.batch.size(), 0, false});
 }
 
 void Context::exec_End() {
@@ -173,6 +181,20 @@ void Context::exec_End() {
   }
   c.insideBeginEnd = false;
   c.mergeable = true;
+  // try_vbo_merge (vbo_exec_api.c): a 3-vertex strip or fan becomes GL_TRIANGLES and a 2-vertex
+  // line strip GL_LINES (vbo_try_prim_conversion), then the primitive joins the previous one if
+  // vbo_merge_draws allows it.
+  auto& prims = c.batch.prims;
+  Primitive& cur = prims.back();
+  if (cur.count > 0) c.storedVertices = true;
+  if ((cur.mode == GL_TRIANGLE_STRIP || cur.mode == GL_TRIANGLE_FAN) && cur.count == 3) cur.mode = GL_TRIANGLES;
+  if (cur.mode == GL_LINE_STRIP && cur.count == 2) cur.mode = GL_LINES;
+  if (c.mergeWithPrevious && canMerge(prims[prims.size() - 2], cur.mode)) {
+    prims[prims.size() - 2].count += cur.count;
+    prims.pop_back();
+  }
+  // vbo_exec's primitive list holds VBO_MAX_PRIM entries; a full list is drawn at once.
+  if (prims.size() == kVboMaxPrims) c.drawPending();
 }
 
 // --- glVertex ---
@@ -282,6 +304,12 @@ void Context::exec_SecondaryColor3ub(GLubyte r, GLubyte g, GLubyte b) {
   setSecondary(*impl_, ubyteToFloat(r), ubyteToFloat(g), ubyteToFloat(b));
 }
 void Context::exec_SecondaryColor3ubv(const GLubyte* v) { if (v) SecondaryColor3ub(v[0], v[1], v[2]); }
+
+// --- glFogCoord (GL 1.4): allowed between glBegin and glEnd like any vertex attribute ---
+void Context::exec_FogCoordf(GLfloat f) { setFogCoord(*impl_, f); }
+void Context::exec_FogCoordfv(const GLfloat* f) { if (f) FogCoordf(*f); }
+void Context::exec_FogCoordd(GLdouble f) { setFogCoord(*impl_, static_cast<float>(f)); }
+void Context::exec_FogCoorddv(const GLdouble* f) { if (f) FogCoordd(*f); }
 
 // --- glEdgeFlag ---
 void Context::exec_EdgeFlag(GLboolean flag) {

@@ -15,17 +15,16 @@ namespace glff {
 const char* version() { return "0.1.0"; }
 
 void VertexBatch::clear() {
-  for (auto* v : {&x, &y, &z, &w, &nx, &ny, &nz, &r, &g, &b, &a, &sr, &sg, &sb}) v->clear();
+  for (auto* v : {&x, &y, &z, &w, &nx, &ny, &nz, &r, &g, &b, &a, &sr, &sg, &sb, &fog}) v->clear();
   edge.clear();
   for (auto& attr : mat)
     if (!attr[0].empty())
       for (auto& comp : attr) comp.clear();
-  varying = 0;
   prims.clear();
 }
 
 void VertexBatch::reserve(size_t n) {
-  for (auto* v : {&x, &y, &z, &w, &nx, &ny, &nz, &r, &g, &b, &a, &sr, &sg, &sb}) v->reserve(n);
+  for (auto* v : {&x, &y, &z, &w, &nx, &ny, &nz, &r, &g, &b, &a, &sr, &sg, &sb, &fog}) v->reserve(n);
   edge.reserve(n);
 }
 
@@ -37,32 +36,30 @@ MatrixStack& ContextImpl::currentStack() {
   }
 }
 
-void ContextImpl::flushVertices() {
-  // Between glBegin and glEnd the open primitive must stay whole: the few calls allowed there
-  // that change state (glMaterial) take effect on the pending batch instead.
-  if (insideBeginEnd) return;
+void ContextImpl::drawPending() {
   mergeable = false;
-  if (immediatePending) {  // vbo_exec_FlushVertices_internal: vbo_reset_all_attr
-    immediatePending = false;
-    execFormat = 0;
-  }
-  if (batch.prims.empty()) {
-    batch.varying &= execFormat;  // nothing pending: what is per vertex is the format
-    return;
-  }
+  if (batch.prims.empty()) return;
   materialPending = false;
   drawBatch(*this);
 }
 
-void ContextImpl::drawPending() {
-  mergeable = false;
-  if (!batch.prims.empty()) drawBatch(*this);
+void ContextImpl::flushVertices() {
+  // Between glBegin and glEnd the open primitive must stay whole: the few calls allowed there
+  // that change state (glMaterial) take effect on the pending batch instead.
+  if (insideBeginEnd) return;
+  const bool stored = storedVertices || !batch.prims.empty();
+  drawPending();
+  if (!stored) return;  // FLUSH_VERTICES acts only when vertices were stored
+  // vbo_exec_FlushVertices_internal(FLUSH_STORED_VERTICES): vbo_reset_all_attr.
+  perVertexAttribs = 0;
+  formatHasPosition = false;
+  storedVertices = false;
 }
 
 void ContextImpl::addMaterialToFormat(int attr) {
   const unsigned bit = kAttribMaterial0 << attr;
-  if (execFormat & bit) return;
-  execFormat |= bit;
+  if (perVertexAttribs & bit) return;
+  perVertexAttribs |= bit;
   // The value until now: the material state (attribute 2 * property + face).
   const Material& m = lighting.material[attr & 1];
   const float* v = nullptr;
@@ -75,8 +72,7 @@ void ContextImpl::addMaterialToFormat(int attr) {
   const float shin[4] = {m.shininess, 0, 0, 1};
   if (!v) v = shin;
   std::copy(v, v + 4, execMaterial[attr]);
-  if (batch.varying & bit) return;
-  batch.varying |= bit;
+  // The vertices already pending carried the state's value.
   for (int ch = 0; ch < 4; ++ch) batch.mat[attr][ch].assign(batch.size(), v[ch]);
 }
 

@@ -206,6 +206,7 @@ struct ListCompiler {
     if (bits & kAttribColor) std::copy(from.color, from.color + 4, to.color);
     if (bits & kAttribSecondary) std::copy(from.secondary, from.secondary + 3, to.secondary);
     if (bits & kAttribEdge) to.edge = from.edge;
+    if (bits & kAttribFog) to.fog = from.fog;
     for (int i = 0; i < kMaterialAttribs; ++i)
       if (bits & (kAttribMaterial0 << i)) std::copy(from.material[i], from.material[i] + 4, to.material[i]);
   }
@@ -249,13 +250,16 @@ struct ListCompiler {
       b.sr.push_back(sec[0]);
       b.sg.push_back(sec[1]);
       b.sb.push_back(sec[2]);
+      b.fog.push_back((n.format & kAttribFog) ? v.fog : cur.fogCoord);
       b.edge.push_back(((n.format & kAttribEdge) ? v.edge : cur.edgeFlag) ? 1 : 0);
       if ((n.format & kAttribMaterials))
         for (int m = 0; m < kMaterialAttribs; ++m)
           if (n.format & (kAttribMaterial0 << m))
             for (int ch = 0; ch < 4; ++ch) b.mat[m][ch].push_back(v.material[m][ch]);
     }
-    b.varying = n.format & (kAttribColor | kAttribMaterials);
+    // What the node stores is what varies per vertex in this draw; the flush after it starts the
+    // immediate-mode format again, as the FLUSH_FOR_DRAW before it did.
+    c.perVertexAttribs = n.format;
     b.prims = n.draws;
     c.flushVertices();
     if (!n.noCurrentUpdate) copyToCurrent(c, n);
@@ -273,6 +277,7 @@ struct ListCompiler {
     }
     if (n.format & kAttribSecondary) std::copy(v.secondary, v.secondary + 3, c.current.secondaryColor.begin());
     if (n.format & kAttribEdge) c.current.edgeFlag = v.edge;
+    if (n.format & kAttribFog) c.current.fogCoord = v.fog;
     for (int i = 0; i < kMaterialAttribs; ++i) {
       if (!(n.format & (kAttribMaterial0 << i))) continue;
       Material& m = c.lighting.material[i & 1];
@@ -300,6 +305,7 @@ struct ListCompiler {
         if (n.format & kAttribNormal) x.Normal3fv(v.normal);
         if (n.format & kAttribColor) x.Color4fv(v.color);
         if (n.format & kAttribSecondary) x.SecondaryColor3fv(v.secondary);
+        if (n.format & kAttribFog) x.FogCoordf(v.fog);
         if (n.format & kAttribEdge) x.EdgeFlag(v.edge ? GL_TRUE : GL_FALSE);
         x.Vertex4fv(v.pos);
       }
@@ -307,16 +313,24 @@ struct ListCompiler {
     }
   }
 
+  // execute_list: runs a list's commands; a name without a list does nothing.
   static void execute(Context& x, GLuint name) {
-    ContextImpl& c = x.impl();
-    ListState& L = c.lists;
-    if (name == 0 || L.callDepth >= kMaxListNesting) return;
+    ListState& L = x.impl().lists;
     auto it = L.lists.find(name);
-    if (it == L.lists.end()) return;
+    if (name == 0 || it == L.lists.end()) return;
     const std::shared_ptr<const DisplayList> list = it->second;  // alive even if the list deletes itself
     ListInternalScope guard(L);
-    ++L.callDepth;
     for (const ListCommand& command : list->commands) command(x);
+  }
+
+  // A glCallList or glCallLists compiled into a list (OPCODE_CALL_LIST(S)): one level deeper, up
+  // to MAX_LIST_NESTING; the compiled glCallList runs the list without glCallList's own checks.
+  template <class Call>
+  static void nested(Context& x, Call call) {
+    ListState& L = x.impl().lists;
+    if (L.callDepth >= kMaxListNesting) return;
+    ++L.callDepth;
+    call();
     --L.callDepth;
   }
 };
@@ -377,6 +391,7 @@ void listAttrib(ContextImpl& c, unsigned bit, const float* v) {
     case kAttribColor: std::copy(v, v + 4, x.color); break;
     case kAttribSecondary: std::copy(v, v + 3, x.secondary); break;
     case kAttribEdge: x.edge = v[0] != 0.0f; break;
+    case kAttribFog: x.fog = v[0]; break;
     default:
       for (int i = 0; i < kMaterialAttribs; ++i)
         if (bit == (kAttribMaterial0 << i)) std::copy(v, v + 4, x.material[i]);
@@ -392,6 +407,7 @@ void listSeen(ContextImpl& c, unsigned bit, const float* v) {
     case kAttribNormal: std::copy(v, v + 3, from.normal); break;
     case kAttribSecondary: std::copy(v, v + 3, from.secondary); break;
     case kAttribEdge: from.edge = v[0] != 0.0f; break;
+    case kAttribFog: from.fog = v[0]; break;
     default:
       for (int i = 0; i < kMaterialAttribs; ++i)
         if (bit == (kAttribMaterial0 << i)) std::copy(v, v + 4, from.material[i]);
@@ -537,14 +553,15 @@ void Context::exec_CallList(GLuint list) {
   ListState& L = c.lists;
   if (listRecording(c)) {
     cutOpenPrimitive(c);
-    ListCompiler::record(c, [list](Context& x) { x.CallList(list); });
+    ListCompiler::record(c, [list](Context& x) { ListCompiler::nested(x, [&] { ListCompiler::execute(x, list); }); });
     forgetCompiledState(L);
     L.savePrim = ListState::SavePrim::Unknown;
     if (!L.executeToo()) return;
   }
   c.flushVertices();  // FLUSH_CURRENT
   if (list == 0) return c.setError(GL_INVALID_VALUE);
-  ListCompiler::execute(*this, list);
+  // The first call counts as a level too: a list calling itself runs 64 times in all (measured).
+  ListCompiler::nested(*this, [&] { ListCompiler::execute(*this, list); });
 }
 
 namespace {
@@ -595,7 +612,9 @@ void Context::exec_CallLists(GLsizei n, GLenum type, const GLvoid* lists) {
       const auto* p = static_cast<const uint8_t*>(lists);
       copy = std::make_shared<std::vector<uint8_t>>(p, p + static_cast<size_t>(n) * size);
     }
-    ListCompiler::record(c, [n, type, copy](Context& x) { x.CallLists(n, type, copy ? copy->data() : nullptr); });
+    ListCompiler::record(c, [n, type, copy](Context& x) {
+      ListCompiler::nested(x, [&] { x.CallLists(n, type, copy ? copy->data() : nullptr); });
+    });
     forgetCompiledState(L);
     L.savePrim = ListState::SavePrim::Unknown;
     if (!L.executeToo()) return;

@@ -30,6 +30,7 @@ struct ListVertex {
   float normal[3] = {0, 0, 1};
   float color[4] = {1, 1, 1, 1};
   float secondary[3] = {0, 0, 0};
+  float fog = 0;
   bool edge = true;
   float material[kMaterialAttribs][4] = {};
 };

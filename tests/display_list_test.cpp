@@ -125,11 +125,11 @@ TEST(DisplayList, PointerArgumentsAreCopiedAtCompileTime) {
   EXPECT_EQ(v[12], 3.0f);
 }
 
-TEST(DisplayList, NestingStopsAtSixtyFourAndSelfCallsTerminate) {
+TEST(DisplayList, NestingStopsAtSixtyFourLevelsAndSelfCallsTerminate) {
   Context gl;
   gl.NewList(1, GL_COMPILE);
   gl.Translatef(1, 0, 0);
-  gl.CallList(1);  // calls itself: 64 levels deep, then ignored
+  gl.CallList(1);  // calls itself: 64 levels in all with the first (as Mesa 22.3 measured), then ignored
   gl.EndList();
   gl.CallList(1);
   GLfloat m[16];
