@@ -51,10 +51,11 @@ void Context::PushAttrib(GLbitfield mask) {
   auto& stack = c.attribStack;
   if (stack.size() >= kMaxAttribDepth) return c.setError(GL_STACK_OVERFLOW);
   if (mask & (GL_LIGHTING_BIT | GL_CURRENT_BIT)) c.materialPending = false;  // FLUSH_CURRENT (attrib.c)
-  stack.push_back(AttribFrame{mask, c.current, enablesOf(c), c.lighting, c.matrixMode, c.lighting.normalize,
+  stack.push_back(AttribFrame{mask, c.popAttribState, c.current, enablesOf(c), c.lighting, c.matrixMode, c.lighting.normalize,
                         c.lighting.rescaleNormal, c.polygon, c.depth, c.colorOps, c.clearColor, c.dither,
                         c.viewport, c.scissor, c.pointSize, c.lineWidth, c.fog, c.hints,
                               c.polygonStipple});
+  c.popAttribState = 0;
 }
 
 void Context::PopAttrib() {
@@ -65,7 +66,9 @@ void Context::PopAttrib() {
   c.flushVertices();
   const AttribFrame s = stack.back();
   stack.pop_back();
-  const GLbitfield m = s.mask;
+  // Only the groups changed since the push come back (attrib.c). A change made inside a nested
+  // push/pop to a group of this frame is forgotten with the nested frame's mask, as in Mesa.
+  const GLbitfield m = s.mask & c.popAttribState;
   if (m & GL_CURRENT_BIT) {
     // An attribute in the vbo module's vertex format keeps its value: vbo copies it back over the
     // popped one at its next flush (vbo_exec_copy_to_current), before any draw or query reads it.
@@ -126,6 +129,7 @@ void Context::PopAttrib() {
   if (m & GL_SCISSOR_BIT) c.scissor = s.scissor;
   if (m & GL_POINT_BIT) c.pointSize = s.pointSize;
   if (m & GL_LINE_BIT) c.lineWidth = s.lineWidth;
+  c.popAttribState = s.oldPopAttribState;
 }
 
 }  // namespace glff

@@ -23,30 +23,31 @@ void fogfv(ContextImpl& c, GLenum pname, const GLfloat* p) {
     case GL_FOG_MODE: {
       const GLenum m = enumParam(p[0]);
       if (!oneOf(m, {GL_LINEAR, GL_EXP, GL_EXP2})) return c.setError(GL_INVALID_ENUM);
-      return setState(c, fog.mode, m);
+      return setState(c, GL_FOG_BIT, fog.mode, m);
     }
     case GL_FOG_DENSITY:
       if (p[0] < 0.0f) return c.setError(GL_INVALID_VALUE);
-      return setState(c, fog.density, p[0]);
-    case GL_FOG_START: return setState(c, fog.start, p[0]);
-    case GL_FOG_END: return setState(c, fog.end, p[0]);
-    case GL_FOG_INDEX: return setState(c, fog.index, p[0]);
+      return setState(c, GL_FOG_BIT, fog.density, p[0]);
+    case GL_FOG_START: return setState(c, GL_FOG_BIT, fog.start, p[0]);
+    case GL_FOG_END: return setState(c, GL_FOG_BIT, fog.end, p[0]);
+    case GL_FOG_INDEX: return setState(c, GL_FOG_BIT, fog.index, p[0]);
     case GL_FOG_COLOR: {
       // Mesa compares the stored (clamped) colour with the new unclamped one before it flushes.
       if (fog.color[0] == p[0] && fog.color[1] == p[1] && fog.color[2] == p[2] && fog.color[3] == p[3]) return;
       c.flushVertices();
+      c.changed(GL_FOG_BIT);
       for (int i = 0; i < 4; ++i) fog.color[i] = mesa::saturate(p[i]);
       return;
     }
     case GL_FOG_COORDINATE_SOURCE: {
       const GLenum s = enumParam(p[0]);
       if (!oneOf(s, {GL_FOG_COORDINATE, GL_FRAGMENT_DEPTH})) return c.setError(GL_INVALID_ENUM);
-      return setState(c, fog.coordSource, s);
+      return setState(c, GL_FOG_BIT, fog.coordSource, s);
     }
     case GL_FOG_DISTANCE_MODE_NV: {
       const GLenum m = enumParam(p[0]);
       if (!oneOf(m, {GL_EYE_RADIAL_NV, GL_EYE_PLANE, GL_EYE_PLANE_ABSOLUTE_NV})) return c.setError(GL_INVALID_ENUM);
-      return setState(c, fog.distanceMode, m);
+      return setState(c, GL_FOG_BIT, fog.distanceMode, m);
     }
     default:
       c.setError(GL_INVALID_ENUM);

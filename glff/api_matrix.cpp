@@ -31,6 +31,7 @@ void Context::MatrixMode(GLenum mode) {
     c.setError(GL_INVALID_ENUM);
     return;
   }
+  if (c.matrixMode != mode || mode == GL_TEXTURE) c.changed(GL_TRANSFORM_BIT);  // _mesa_MatrixMode
   c.matrixMode = mode;
 }
 

@@ -83,6 +83,26 @@ bool* capability(ContextImpl& c, GLenum cap) {
   return nullptr;
 }
 
+// The attribute group a capability belongs to besides GL_ENABLE_BIT (enable.c FLUSH_VERTICES).
+GLbitfield capabilityGroup(GLenum cap) {
+  if (isLight(cap)) return GL_LIGHTING_BIT;
+  switch (cap) {
+    case GL_LIGHTING: case GL_COLOR_MATERIAL: return GL_LIGHTING_BIT;
+    case GL_NORMALIZE: case GL_RESCALE_NORMAL: return GL_TRANSFORM_BIT;
+    case GL_CULL_FACE: case GL_POLYGON_OFFSET_FILL: case GL_POLYGON_OFFSET_LINE: case GL_POLYGON_OFFSET_POINT:
+    case GL_POLYGON_STIPPLE: case GL_POLYGON_SMOOTH:
+      return GL_POLYGON_BIT;
+    case GL_DEPTH_TEST: return GL_DEPTH_BUFFER_BIT;
+    case GL_SCISSOR_TEST: return GL_SCISSOR_BIT;
+    case GL_DITHER: case GL_BLEND: case GL_ALPHA_TEST: case GL_COLOR_LOGIC_OP: case GL_INDEX_LOGIC_OP:
+      return GL_COLOR_BUFFER_BIT;
+    case GL_FOG: case GL_COLOR_SUM: return GL_FOG_BIT;
+    case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: return GL_LINE_BIT;
+    case GL_POINT_SMOOTH: return GL_POINT_BIT;
+    default: return 0;  // groups glPopAttrib does not restore in glff
+  }
+}
+
 void setCapability(ContextImpl& c, GLenum cap, bool on) {
   GLFF_OUTSIDE_BEGIN_END(c);
   // glEnable(GL_VERTEX_ARRAY) and the other client arrays, as Mesa accepts them in a compatibility context.
@@ -94,6 +114,7 @@ void setCapability(ContextImpl& c, GLenum cap, bool on) {
   }
   if (*p == on) return;
   c.flushVertices();
+  c.changed(GL_ENABLE_BIT | capabilityGroup(cap));
   *p = on;
   auto it = storedOnlyCaps().find(cap);
   if (on && it != storedOnlyCaps().end()) {
@@ -119,6 +140,7 @@ void lightfv(ContextImpl& c, GLenum light, GLenum pname, const GLfloat* params) 
       Vec4& dst = pname == GL_AMBIENT ? l.ambient : pname == GL_DIFFUSE ? l.diffuse : l.specular;
       if (equal4(dst, params)) return;
       c.flushVertices();
+      c.changed(GL_LIGHTING_BIT);
       std::copy(params, params + 4, dst.begin());
       return;
     }
@@ -128,6 +150,7 @@ void lightfv(ContextImpl& c, GLenum light, GLenum pname, const GLfloat* params) 
       transformPoint(temp, mv.m, params);
       if (equal4(l.eyePosition, temp)) return;
       c.flushVertices();
+      c.changed(GL_LIGHTING_BIT);
       std::copy(temp, temp + 4, l.eyePosition.begin());
       return;
     case GL_SPOT_DIRECTION:
@@ -135,6 +158,7 @@ void lightfv(ContextImpl& c, GLenum light, GLenum pname, const GLfloat* params) 
       transformDirection(temp, params, mv.m);
       if (l.spotDirection[0] == temp[0] && l.spotDirection[1] == temp[1] && l.spotDirection[2] == temp[2]) return;
       c.flushVertices();
+      c.changed(GL_LIGHTING_BIT);
       std::copy(temp, temp + 3, l.spotDirection.begin());
       return;
     case GL_SPOT_EXPONENT:
@@ -144,6 +168,7 @@ void lightfv(ContextImpl& c, GLenum light, GLenum pname, const GLfloat* params) 
       }
       if (l.spotExponent == params[0]) return;
       c.flushVertices();
+      c.changed(GL_LIGHTING_BIT);
       l.spotExponent = params[0];
       return;
     case GL_SPOT_CUTOFF:
@@ -153,6 +178,7 @@ void lightfv(ContextImpl& c, GLenum light, GLenum pname, const GLfloat* params) 
       }
       if (l.spotCutoff == params[0]) return;
       c.flushVertices();
+      c.changed(GL_LIGHTING_BIT);
       l.spotCutoff = params[0];
       // do_light: cosf of the angle converted in double, clamped at 0.
       l.cosCutoff = std::cos(static_cast<float>(l.spotCutoff * M_PI / 180.0));
@@ -170,6 +196,7 @@ void lightfv(ContextImpl& c, GLenum light, GLenum pname, const GLfloat* params) 
                                                     : l.quadraticAttenuation;
       if (dst == params[0]) return;
       c.flushVertices();
+      c.changed(GL_LIGHTING_BIT);
       dst = params[0];
       return;
     }
@@ -184,16 +211,19 @@ void lightModelfv(ContextImpl& c, GLenum pname, const GLfloat* params) {
     case GL_LIGHT_MODEL_AMBIENT:
       if (equal4(m.ambient, params)) return;
       c.flushVertices();
+      c.changed(GL_LIGHTING_BIT);
       std::copy(params, params + 4, m.ambient.begin());
       return;
     case GL_LIGHT_MODEL_LOCAL_VIEWER:
       if (m.localViewer == (params[0] != 0.0f)) return;
       c.flushVertices();
+      c.changed(GL_LIGHTING_BIT);
       m.localViewer = params[0] != 0.0f;
       return;
     case GL_LIGHT_MODEL_TWO_SIDE:
       if (m.twoSide == (params[0] != 0.0f)) return;
       c.flushVertices();
+      c.changed(GL_LIGHTING_BIT);
       m.twoSide = params[0] != 0.0f;
       return;
     case GL_LIGHT_MODEL_COLOR_CONTROL: {
@@ -206,6 +236,7 @@ void lightModelfv(ContextImpl& c, GLenum pname, const GLfloat* params) {
       }
       if (m.colorControl == v) return;
       c.flushVertices();
+      c.changed(GL_LIGHTING_BIT);
       m.colorControl = v;
       return;
     }
@@ -242,6 +273,7 @@ void materialfv(ContextImpl& c, GLenum face, GLenum pname, const GLfloat* params
   if (c.insideBeginEnd)
     warnOnce("glMaterial between glBegin and glEnd applies to the whole pending batch, not per vertex (not implemented yet)");
   c.flushVertices();
+  c.changed(GL_LIGHTING_BIT);  // Mesa marks it when vbo copies the material to the light state
   if (!c.insideBeginEnd) c.materialPending = true;
   const auto tracked = c.lighting.trackedMask();
   for (int f = 0; f < 2; ++f) {
@@ -387,6 +419,7 @@ void Context::ColorMaterial(GLenum face, GLenum mode) {
   }
   if (c.lighting.colorMaterialFace == face && c.lighting.colorMaterialMode == mode) return;
   c.flushVertices();
+  c.changed(GL_LIGHTING_BIT);
   c.materialPending = false;  // _mesa_ColorMaterial: FLUSH_CURRENT
   c.lighting.colorMaterialFace = face;
   c.lighting.colorMaterialMode = mode;
@@ -441,45 +474,47 @@ void Context::ShadeModel(GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!oneOf(mode, {GL_FLAT, GL_SMOOTH})) return c.setError(GL_INVALID_ENUM);
-  setState(c, c.lighting.shadeModel, mode);
+  setState(c, GL_LIGHTING_BIT, c.lighting.shadeModel, mode);
 }
 
 void Context::CullFace(GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!oneOf(mode, {GL_FRONT, GL_BACK, GL_FRONT_AND_BACK})) return c.setError(GL_INVALID_ENUM);
-  setState(c, c.polygon.cullFace, mode);
+  setState(c, GL_POLYGON_BIT, c.polygon.cullFace, mode);
 }
 
 void Context::FrontFace(GLenum mode) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!oneOf(mode, {GL_CW, GL_CCW})) return c.setError(GL_INVALID_ENUM);
-  setState(c, c.polygon.frontFace, mode);
+  setState(c, GL_POLYGON_BIT, c.polygon.frontFace, mode);
 }
 
 void Context::DepthFunc(GLenum func) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!oneOf(func, {GL_NEVER, GL_LESS, GL_EQUAL, GL_LEQUAL, GL_GREATER, GL_NOTEQUAL, GL_GEQUAL, GL_ALWAYS})) return c.setError(GL_INVALID_ENUM);
-  setState(c, c.depth.func, func);
+  setState(c, GL_DEPTH_BUFFER_BIT, c.depth.func, func);
 }
 
 void Context::DepthMask(GLboolean flag) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  setState(c, c.depth.writeMask, flag != GL_FALSE);
+  setState(c, GL_DEPTH_BUFFER_BIT, c.depth.writeMask, flag != GL_FALSE);
 }
 
 void Context::ClearDepth(GLclampd depth) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
+  c.changed(GL_DEPTH_BUFFER_BIT);  // even for the same value (depth.c)
   c.depth.clear = std::clamp(depth, 0.0, 1.0);
 }
 
 void Context::ClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
+  c.changed(GL_COLOR_BUFFER_BIT);  // even for the same value (clear.c)
   c.clearColor = {r, g, b, a};
 }
 
@@ -532,18 +567,26 @@ void Context::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
     c.setError(GL_INVALID_VALUE);
     return;
   }
+  // Mesa clamps to MAX_VIEWPORT_DIMS (16384 for llvmpipe), then returns early if nothing changes.
+  width = std::min<GLsizei>(width, 16384);
+  height = std::min<GLsizei>(height, 16384);
+  glff::Viewport& v = c.viewport;
+  if (v.x == x && v.y == y && v.width == width && v.height == height) return;
   c.flushVertices();
-  // Mesa clamps to MAX_VIEWPORT_DIMS (16384 for llvmpipe).
-  c.viewport.x = x;
-  c.viewport.y = y;
-  c.viewport.width = std::min<GLsizei>(width, 16384);
-  c.viewport.height = std::min<GLsizei>(height, 16384);
+  c.changed(GL_VIEWPORT_BIT);
+  v.x = x;
+  v.y = y;
+  v.width = width;
+  v.height = height;
 }
 
 void Context::DepthRange(GLclampd nearVal, GLclampd farVal) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
+  // set_depth_range_no_notify compares the stored floats with the new doubles before clamping.
+  if (static_cast<float>(c.viewport.nearVal) == nearVal && static_cast<float>(c.viewport.farVal) == farVal) return;
   c.flushVertices();
+  c.changed(GL_VIEWPORT_BIT);
   c.viewport.nearVal = std::clamp(nearVal, 0.0, 1.0);
   c.viewport.farVal = std::clamp(farVal, 0.0, 1.0);
 }
@@ -555,11 +598,14 @@ void Context::Scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
     c.setError(GL_INVALID_VALUE);
     return;
   }
+  glff::Scissor& r = c.scissor;
+  if (r.x == x && r.y == y && r.width == width && r.height == height) return;
   c.flushVertices();
-  c.scissor.x = x;
-  c.scissor.y = y;
-  c.scissor.width = width;
-  c.scissor.height = height;
+  c.changed(GL_SCISSOR_BIT);
+  r.x = x;
+  r.y = y;
+  r.width = width;
+  r.height = height;
 }
 
 void Context::PointSize(GLfloat size) {
@@ -569,8 +615,7 @@ void Context::PointSize(GLfloat size) {
     c.setError(GL_INVALID_VALUE);
     return;
   }
-  c.flushVertices();
-  c.pointSize = size;
+  setState(c, GL_POINT_BIT, c.pointSize, size);
 }
 
 void Context::LineWidth(GLfloat width) {
@@ -580,8 +625,7 @@ void Context::LineWidth(GLfloat width) {
     c.setError(GL_INVALID_VALUE);
     return;
   }
-  c.flushVertices();
-  c.lineWidth = width;
+  setState(c, GL_LINE_BIT, c.lineWidth, width);
 }
 
 void Context::Hint(GLenum target, GLenum mode) {
@@ -591,13 +635,13 @@ void Context::Hint(GLenum target, GLenum mode) {
   if (!oneOf(mode, {GL_FASTEST, GL_NICEST, GL_DONT_CARE})) return c.setError(GL_INVALID_ENUM);
   Hints& h = c.hints;
   switch (target) {
-    case GL_PERSPECTIVE_CORRECTION_HINT: return setState(c, h.perspectiveCorrection, mode);
-    case GL_POINT_SMOOTH_HINT: return setState(c, h.pointSmooth, mode);
-    case GL_LINE_SMOOTH_HINT: return setState(c, h.lineSmooth, mode);
-    case GL_POLYGON_SMOOTH_HINT: return setState(c, h.polygonSmooth, mode);
-    case GL_FOG_HINT: return setState(c, h.fog, mode);
-    case GL_GENERATE_MIPMAP_HINT: return setState(c, h.generateMipmap, mode);
-    case GL_TEXTURE_COMPRESSION_HINT: return setState(c, h.textureCompression, mode);
+    case GL_PERSPECTIVE_CORRECTION_HINT: return setState(c, GL_HINT_BIT, h.perspectiveCorrection, mode);
+    case GL_POINT_SMOOTH_HINT: return setState(c, GL_HINT_BIT, h.pointSmooth, mode);
+    case GL_LINE_SMOOTH_HINT: return setState(c, GL_HINT_BIT, h.lineSmooth, mode);
+    case GL_POLYGON_SMOOTH_HINT: return setState(c, GL_HINT_BIT, h.polygonSmooth, mode);
+    case GL_FOG_HINT: return setState(c, GL_HINT_BIT, h.fog, mode);
+    case GL_GENERATE_MIPMAP_HINT: return setState(c, GL_HINT_BIT, h.generateMipmap, mode);
+    case GL_TEXTURE_COMPRESSION_HINT: return setState(c, GL_HINT_BIT, h.textureCompression, mode);
     default: c.setError(GL_INVALID_ENUM);
   }
 }
@@ -679,9 +723,13 @@ void Context::PolygonMode(GLenum face, GLenum mode) {
     c.setError(GL_INVALID_ENUM);
     return;
   }
+  const GLenum front = face != GL_BACK ? mode : c.polygon.modeFront;
+  const GLenum back = face != GL_FRONT ? mode : c.polygon.modeBack;
+  if (front == c.polygon.modeFront && back == c.polygon.modeBack) return;
   c.flushVertices();
-  if (face != GL_BACK) c.polygon.modeFront = mode;
-  if (face != GL_FRONT) c.polygon.modeBack = mode;
+  c.changed(GL_POLYGON_BIT);
+  c.polygon.modeFront = front;
+  c.polygon.modeBack = back;
 }
 
 // No error but between glBegin and glEnd; any float is accepted (_mesa_polygon_offset_clamp).
@@ -691,6 +739,7 @@ void Context::PolygonOffset(GLfloat factor, GLfloat units) {
   Polygon& p = c.polygon;
   if (p.offsetFactor == factor && p.offsetUnits == units) return;
   c.flushVertices();
+  c.changed(GL_POLYGON_BIT);
   p.offsetFactor = factor;
   p.offsetUnits = units;
 }
@@ -729,6 +778,7 @@ void Context::BlendFuncSeparate(GLenum srcRGB, GLenum dstRGB, GLenum srcAlpha, G
   ColorOps& o = c.colorOps;
   if (o.srcRGB == srcRGB && o.dstRGB == dstRGB && o.srcAlpha == srcAlpha && o.dstAlpha == dstAlpha) return;
   c.flushVertices();
+  c.changed(GL_COLOR_BUFFER_BIT);
   o.srcRGB = srcRGB;
   o.dstRGB = dstRGB;
   o.srcAlpha = srcAlpha;
@@ -743,28 +793,33 @@ void Context::BlendEquation(GLenum mode) {
   if (!isBlendEquation(mode)) return c.setError(GL_INVALID_ENUM);
   if (c.colorOps.equationRGB == mode && c.colorOps.equationAlpha == mode) return;
   c.flushVertices();
+  c.changed(GL_COLOR_BUFFER_BIT);
   c.colorOps.equationRGB = c.colorOps.equationAlpha = mode;
 }
 
 void Context::BlendColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  setState(c, c.colorOps.blendColor, Vec4{r, g, b, a});
+  setState(c, GL_COLOR_BUFFER_BIT, c.colorOps.blendColor, Vec4{r, g, b, a});
 }
 
 void Context::AlphaFunc(GLenum func, GLclampf ref) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (func < GL_NEVER || func > GL_ALWAYS) return c.setError(GL_INVALID_ENUM);
+  ColorOps& o = c.colorOps;
+  if (o.alphaFunc == func && o.alphaRefUnclamped == ref) return;  // alpha.c compares the unclamped value
   c.flushVertices();
-  c.colorOps.alphaFunc = func;
-  c.colorOps.alphaRef = std::clamp(ref, 0.0f, 1.0f);  // glAlphaFunc clamps the reference (alpha.c)
+  c.changed(GL_COLOR_BUFFER_BIT);
+  o.alphaFunc = func;
+  o.alphaRefUnclamped = ref;
+  o.alphaRef = std::clamp(ref, 0.0f, 1.0f);  // glAlphaFunc clamps the reference (alpha.c)
 }
 
 void Context::ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  setState(c, c.colorOps.colorMask, std::array<bool, 4>{r != 0, g != 0, b != 0, a != 0});
+  setState(c, GL_COLOR_BUFFER_BIT, c.colorOps.colorMask, std::array<bool, 4>{r != 0, g != 0, b != 0, a != 0});
 }
 
 }  // namespace glff

@@ -64,6 +64,7 @@ void Context::PolygonStipple(const GLubyte* mask) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   c.flushVertices();
+  c.changed(GL_POLYGON_STIPPLE_BIT);
   if (!mask) return;  // no buffer objects: a null pointer unpacks nothing
   const PixelStore& ps = c.arrays.unpack;
   const int skip = ps.skipPixels & 7;

@@ -36,25 +36,33 @@ void noteAttrib(ContextImpl& c, unsigned bit) {
   c.perVertexAttribs |= bit;
 }
 
+// A current attribute that changes marks GL_CURRENT_BIT (Mesa does it when vbo copies the value to
+// ctx->Current and it differs).
+template <class T>
+void setCurrent(ContextImpl& c, T& field, T value) {
+  if (!(field == value)) c.changed(GL_CURRENT_BIT);
+  field = value;
+}
+
 void setColor(ContextImpl& c, float r, float g, float b, float a) {
   noteAttrib(c, kAttrColor);
-  c.current.color = {r, g, b, a};
+  setCurrent(c, c.current.color, Vec4{r, g, b, a});
   if (c.lighting.colorMaterialEnabled) c.updateColorMaterial();
 }
 
 void setNormal(ContextImpl& c, float x, float y, float z) {
   noteAttrib(c, kAttrNormal);
-  c.current.normal = {x, y, z};
+  setCurrent(c, c.current.normal, Vec3{x, y, z});
 }
 
 void setSecondary(ContextImpl& c, float r, float g, float b) {
   noteAttrib(c, kAttrSecondary);
-  c.current.secondaryColor = {r, g, b, 1.0f};
+  setCurrent(c, c.current.secondaryColor, Vec4{r, g, b, 1.0f});
 }
 
 void setFogCoord(ContextImpl& c, float f) {
   noteAttrib(c, kAttrFog);
-  c.current.fogCoord = f;
+  setCurrent(c, c.current.fogCoord, f);
 }
 
 void vertex(ContextImpl& c, float x, float y, float z, float w) {
@@ -278,7 +286,7 @@ void Context::FogCoorddv(const GLdouble* f) { if (f) FogCoordd(*f); }
 // --- glEdgeFlag ---
 void Context::EdgeFlag(GLboolean flag) {
   noteAttrib(*impl_, kAttrEdge);
-  impl_->current.edgeFlag = flag != GL_FALSE;
+  setCurrent(*impl_, impl_->current.edgeFlag, flag != GL_FALSE);
 }
 void Context::EdgeFlagv(const GLboolean* flag) { if (flag) EdgeFlag(*flag); }
 

@@ -17,6 +17,7 @@ struct Enables {
 
 struct AttribFrame {
   GLbitfield mask;
+  GLbitfield oldPopAttribState;  // ctx->PopAttribState at the push (OldPopAttribStateMask)
   Current current;
   Enables enables;
   Lighting lighting;

@@ -58,6 +58,10 @@ struct ContextImpl {
   // GL_MULTISAMPLE starts enabled (GL 1.5 table 6.14; glIsEnabled says so in Mesa).
   std::map<GLenum, bool> storedCaps{{GL_MULTISAMPLE, true}};  // valid capabilities glff records but does not act on yet
   std::vector<AttribFrame> attribStack;  // glPushAttrib
+  // The attribute groups changed since the last glPushAttrib (ctx->PopAttribState): glPopAttrib
+  // restores only those, then takes back the mask the push saved (attrib.c).
+  GLbitfield popAttribState = 0;
+  void changed(GLbitfield groups) { popAttribState |= groups; }
   // A glMaterial outside glBegin/glEnd that Mesa's vbo module still holds as a current value: it
   // reaches the light state at the next FLUSH_CURRENT or draw, and so survives a glPopAttrib that
   // does not flush first (api_attrib.cpp).
@@ -118,11 +122,12 @@ void appendVertex(ContextImpl& c, const float pos[4], const float normal[3], con
 void endDraw(ContextImpl& c);
 
 // A setter's common shape: Mesa returns early when the value does not change, and flushes pending
-// vertices (FLUSH_VERTICES) before it does.
+// vertices (FLUSH_VERTICES) before it does, noting the attribute groups the state belongs to.
 template <class T>
-void setState(ContextImpl& c, T& field, T value) {
+void setState(ContextImpl& c, GLbitfield groups, T& field, T value) {
   if (field == value) return;
   c.flushVertices();
+  c.changed(groups);
   field = value;
 }
 

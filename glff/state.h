@@ -155,6 +155,7 @@ struct ColorOps {
   bool alphaTest = false;
   GLenum alphaFunc = GL_ALWAYS;
   float alphaRef = 0;
+  float alphaRefUnclamped = 0;
   std::array<bool, 4> colorMask{true, true, true, true};
 };
 

@@ -368,5 +368,36 @@ TEST(PolygonStipple, PatternRoundTripsThroughThePixelStoreModes) {
   EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+
+// --- glPopAttrib restores only the groups changed since its push (Mesa's PopAttribState) ---
+
+TEST(Attrib, PopRestoresOnlyGroupsChangedSinceThePush) {
+  Context gl;
+  // A change made inside a nested push/pop is forgotten by the outer pop (attrib.c takes back the
+  // mask saved at the nested push).
+  gl.PushAttrib(GL_TRANSFORM_BIT);
+  gl.PushAttrib(GL_LIGHTING_BIT);
+  gl.MatrixMode(GL_PROJECTION);
+  gl.PopAttrib();
+  gl.PopAttrib();
+  EXPECT_EQ(geti(gl, GL_MATRIX_MODE), GL_PROJECTION);
+  // Made before the nested push, it is restored.
+  gl.MatrixMode(GL_MODELVIEW);
+  gl.PushAttrib(GL_TRANSFORM_BIT);
+  gl.MatrixMode(GL_TEXTURE);
+  gl.PushAttrib(GL_LIGHTING_BIT);
+  gl.PopAttrib();
+  gl.PopAttrib();
+  EXPECT_EQ(geti(gl, GL_MATRIX_MODE), GL_MODELVIEW);
+  // Made after the nested pop, too.
+  gl.PushAttrib(GL_ENABLE_BIT);
+  gl.PushAttrib(GL_LINE_BIT);
+  gl.PopAttrib();
+  gl.Enable(GL_FOG);
+  gl.PopAttrib();
+  EXPECT_FALSE(gl.IsEnabled(GL_FOG));
+  EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 }  // namespace
 }  // namespace glff
