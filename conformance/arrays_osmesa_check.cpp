@@ -973,7 +973,14 @@ int main(int argc, char** argv) {
     // LSB first, row length, alignment, skip rows; the pack side writes into a pre-filled buffer.
     {
       int variant = 0;
+#if defined(__SANITIZE_ADDRESS__)
+      // Mesa's unpack of a skip that is not a multiple of 8 writes one byte past its temporary
+      // buffer (_mesa_unpack_image clears the byte after each row), which corrupts the sanitizer's
+      // heap; the sanitized run keeps to whole-byte skips on the unpack side.
+      for (int skip : {0, 8})
+#else
       for (int skip : {0, 3, 8, 13})
+#endif
         for (bool lsb : {false, true})
           for (int rowLength : {0, 45})
             for (int align : {1, 4, 8}) {
