@@ -32,6 +32,7 @@ void Context::exec_MatrixMode(GLenum mode) {
     c.setError(GL_INVALID_ENUM);
     return;
   }
+  if (c.matrixMode != mode || mode == GL_TEXTURE) c.changed(GL_TRANSFORM_BIT);  // _mesa_MatrixMode
   c.matrixMode = mode;
 }
 

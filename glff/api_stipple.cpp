@@ -82,6 +82,7 @@ StipplePattern unpackStipple(const PixelStore& ps, const GLubyte* mask) {
 void setStipple(ContextImpl& c, const StipplePattern& p) {
   GLFF_OUTSIDE_BEGIN_END(c);
   c.flushVertices();
+  c.changed(GL_POLYGON_STIPPLE_BIT);
   c.polygonStipple = p;
 }
 
@@ -91,7 +92,8 @@ void Context::exec_PolygonStipple(const GLubyte* mask) {
   ContextImpl& c = *impl_;
   if (!mask) {  // no buffer objects: a null pointer unpacks nothing
     GLFF_OUTSIDE_BEGIN_END(c);
-    return c.flushVertices();
+    c.flushVertices();
+    return c.changed(GL_POLYGON_STIPPLE_BIT);
   }
   // Compiled, the bitmap is unpacked with the pixel store of compile time (save_PolygonStipple).
   const StipplePattern p = unpackStipple(c.arrays.unpack, mask);

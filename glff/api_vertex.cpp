@@ -45,11 +45,19 @@ void noteAttrib(ContextImpl& c, unsigned bit) {
 
 namespace {
 
+// A current attribute that changes marks GL_CURRENT_BIT (Mesa does it when vbo copies the value to
+// ctx->Current and it differs).
+template <class T>
+void setCurrent(ContextImpl& c, T& field, T value) {
+  if (!(field == value)) c.changed(GL_CURRENT_BIT);
+  field = value;
+}
+
 void setColor(ContextImpl& c, float r, float g, float b, float a) {
   const float v[4] = {r, g, b, a};
   if (!listCompileAttrib(c, kAttribColor, v, [=](Context& x) { x.Color4f(r, g, b, a); })) return;
   noteAttrib(c, kAttribColor);
-  c.current.color = {r, g, b, a};
+  setCurrent(c, c.current.color, Vec4{r, g, b, a});
   if (c.lighting.colorMaterialEnabled) c.updateColorMaterial();
 }
 
@@ -57,20 +65,20 @@ void setNormal(ContextImpl& c, float x, float y, float z) {
   const float v[3] = {x, y, z};
   if (!listCompileAttrib(c, kAttribNormal, v, [=](Context& q) { q.Normal3f(x, y, z); })) return;
   noteAttrib(c, kAttribNormal);
-  c.current.normal = {x, y, z};
+  setCurrent(c, c.current.normal, Vec3{x, y, z});
 }
 
 void setSecondary(ContextImpl& c, float r, float g, float b) {
   const float v[3] = {r, g, b};
   if (!listCompileAttrib(c, kAttribSecondary, v, [=](Context& x) { x.SecondaryColor3f(r, g, b); })) return;
   noteAttrib(c, kAttribSecondary);
-  c.current.secondaryColor = {r, g, b, 1.0f};
+  setCurrent(c, c.current.secondaryColor, Vec4{r, g, b, 1.0f});
 }
 
 void setFogCoord(ContextImpl& c, float f) {
   if (!listCompileAttrib(c, kAttribFog, &f, [=](Context& x) { x.FogCoordf(f); })) return;
   noteAttrib(c, kAttribFog);
-  c.current.fogCoord = f;
+  setCurrent(c, c.current.fogCoord, f);
 }
 
 void vertex(ContextImpl& c, float x, float y, float z, float w) {
@@ -316,7 +324,7 @@ void Context::exec_EdgeFlag(GLboolean flag) {
   const float v = flag ? 1.0f : 0.0f;
   if (!listCompileAttrib(*impl_, kAttribEdge, &v, [=](Context& x) { x.EdgeFlag(flag); })) return;
   noteAttrib(*impl_, kAttribEdge);
-  impl_->current.edgeFlag = flag != GL_FALSE;
+  setCurrent(*impl_, impl_->current.edgeFlag, flag != GL_FALSE);
 }
 void Context::exec_EdgeFlagv(const GLboolean* flag) { if (flag) EdgeFlag(*flag); }
 

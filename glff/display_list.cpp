@@ -269,25 +269,30 @@ struct ListCompiler {
   static void copyToCurrent(ContextImpl& c, const VertexNode& n) {
     if (n.vertices.empty()) return;
     const ListVertex& v = n.vertices[n.lastVertex];
-    bool colorChanged = false;
-    if (n.format & kAttribNormal) std::copy(v.normal, v.normal + 3, c.current.normal.begin());
-    if (n.format & kAttribColor) {
-      colorChanged = std::memcmp(v.color, c.current.color.data(), sizeof v.color) != 0;
-      std::copy(v.color, v.color + 4, c.current.color.begin());
+    // copy_vao: a value that differs marks its glPopAttrib group as changed.
+    auto copy = [&](unsigned bit, float* to, const float* from, int count, GLbitfield group) {
+      if (!(n.format & bit) || std::equal(from, from + count, to)) return false;
+      std::copy(from, from + count, to);
+      c.changed(group);
+      return true;
+    };
+    copy(kAttribNormal, c.current.normal.data(), v.normal, 3, GL_CURRENT_BIT);
+    const bool colorChanged = copy(kAttribColor, c.current.color.data(), v.color, 4, GL_CURRENT_BIT);
+    copy(kAttribSecondary, c.current.secondaryColor.data(), v.secondary, 3, GL_CURRENT_BIT);
+    copy(kAttribFog, &c.current.fogCoord, &v.fog, 1, GL_CURRENT_BIT);
+    if ((n.format & kAttribEdge) && c.current.edgeFlag != v.edge) {
+      c.current.edgeFlag = v.edge;
+      c.changed(GL_CURRENT_BIT);
     }
-    if (n.format & kAttribSecondary) std::copy(v.secondary, v.secondary + 3, c.current.secondaryColor.begin());
-    if (n.format & kAttribEdge) c.current.edgeFlag = v.edge;
-    if (n.format & kAttribFog) c.current.fogCoord = v.fog;
     for (int i = 0; i < kMaterialAttribs; ++i) {
-      if (!(n.format & (kAttribMaterial0 << i))) continue;
       Material& m = c.lighting.material[i & 1];
-      const float* x = v.material[i];
+      const unsigned bit = kAttribMaterial0 << i;
       switch (i / 2) {
-        case 0: std::copy(x, x + 4, m.ambient.begin()); break;
-        case 1: std::copy(x, x + 4, m.diffuse.begin()); break;
-        case 2: std::copy(x, x + 4, m.specular.begin()); break;
-        case 3: std::copy(x, x + 4, m.emission.begin()); break;
-        default: m.shininess = x[0];
+        case 0: copy(bit, m.ambient.data(), v.material[i], 4, GL_LIGHTING_BIT); break;
+        case 1: copy(bit, m.diffuse.data(), v.material[i], 4, GL_LIGHTING_BIT); break;
+        case 2: copy(bit, m.specular.data(), v.material[i], 4, GL_LIGHTING_BIT); break;
+        case 3: copy(bit, m.emission.data(), v.material[i], 4, GL_LIGHTING_BIT); break;
+        default: copy(bit, &m.shininess, v.material[i], 1, GL_LIGHTING_BIT);
       }
     }
     if (colorChanged && c.lighting.colorMaterialEnabled) c.updateColorMaterial();
@@ -686,6 +691,7 @@ void Context::exec_ListBase(GLuint base) {
   ContextImpl& c = *impl_;
   c.flushVertices();
   GLFF_OUTSIDE_BEGIN_END(c);
+  c.changed(GL_LIST_BIT);  // FLUSH_VERTICES(ctx, 0, GL_LIST_BIT)
   c.lists.base = base;
 }
 
