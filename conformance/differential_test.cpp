@@ -6,6 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <functional>
+#include <limits>
 #include <random>
 #include <string>
 #include <vector>
@@ -44,7 +45,8 @@ class Generator {
   bool open_ = false;  // a glBegin of the sequence is still open
 
   Call any() {
-    switch (pick(26)) {
+    switch (pick(27)) {
+      case 26: return edge();
       case 24: {
         static const GLbitfield masks[] = {GL_LIGHTING_BIT, GL_ENABLE_BIT, GL_ALL_ATTRIB_BITS, GL_POLYGON_BIT | GL_DEPTH_BUFFER_BIT,
                                            GL_TRANSFORM_BIT | GL_VIEWPORT_BIT, GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT};
@@ -147,6 +149,42 @@ class Generator {
         return CALL("PolygonMode", gl.PolygonMode(p, m));
       }
     }
+  }
+
+  // Bad input Mesa defines a result for (docs/robustness.md): NaN, infinities and huge values in
+  // float arguments, viewport origins beyond the bounds, scissor boxes whose sums overflow.
+  Call edge() {
+    const float e = edgeValue(), e2 = edgeValue();
+    switch (pick(10)) {
+      case 0: return CALL("PointSize edge", gl.PointSize(e));
+      case 1: return CALL("LineWidth edge", gl.LineWidth(e));
+      case 2: return CALL("DepthRange edge", gl.DepthRange(e, e2));
+      case 3: return CALL("ClearDepth edge", gl.ClearDepth(e));
+      case 4: {
+        const GLenum f = GL_NEVER + pick(8);
+        return CALL("AlphaFunc edge", gl.Enable(GL_ALPHA_TEST); gl.AlphaFunc(f, e));
+      }
+      case 5: {
+        const GLint x = pick(2) ? 100000 : -2147483647 - 1, y = pick(2) ? -40000 : 2147483647;
+        return CALL("Viewport huge origin", gl.Viewport(x, y, 32, 32));
+      }
+      case 6: {
+        const GLint x = static_cast<GLint>(pick(8)), w = pick(2) ? 2147483647 : 5;
+        const GLint y = static_cast<GLint>(pick(8)), h = pick(2) ? 2147483647 : 6;
+        return CALL("Scissor overflow", gl.Enable(GL_SCISSOR_TEST); gl.Scissor(x, y, w, h));
+      }
+      case 7: return CALL("Shininess edge", gl.Materialf(GL_FRONT_AND_BACK, GL_SHININESS, e));
+      case 8: {
+        const GLenum p = pick(2) ? GL_SPOT_EXPONENT : GL_SPOT_CUTOFF;
+        return CALL("Spot edge", gl.Lightf(GL_LIGHT0, p, e));
+      }
+      default: return CALL("ClearColor edge", gl.ClearColor(e, e2, 0.5f, 1));
+    }
+  }
+  float edgeValue() {
+    static const float v[] = {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(),
+                              -std::numeric_limits<float>::infinity(), 1e38f, -0.0f, 0.0f, 1e-45f, 0.5f, 2.0f, -1.0f};
+    return v[pick(sizeof v / sizeof v[0])];
   }
 
   std::mt19937 rng_;

@@ -14,6 +14,7 @@
 
 #include "client_arrays.h"
 #include "context_impl.h"
+#include "mesa_rules.h"
 
 namespace glff {
 
@@ -188,7 +189,7 @@ bool query(ContextImpl& c, GLenum pname, Value& out) {
       // Clamped (GL_CLAMP_FRAGMENT_COLOR is GL_FIXED_ONLY, and Mesa clamps for OSMesa's float
       // buffers as well: checked).
       Vec4 v = c.clearColor;
-      for (float& x : v) x = std::clamp(x, 0.0f, 1.0f);
+      for (float& x : v) x = mesa::clampLikeMesa(x, 0.0f, 1.0f);  // NaN reads as 0
       out.set(Kind::FloatN, {v[0], v[1], v[2], v[3]});
       return true;
     }

@@ -19,6 +19,17 @@ void onTop(ContextImpl& c, Op op) {
   if (err) c.setError(static_cast<GLenum>(err));
 }
 
+// The forms that take a matrix: a null one returns at once, without flushing (main/matrix.c
+// `if (!m) return;`), but only after the glBegin/glEnd check of Mesa's dispatch.
+template <class T, class Op>
+void onTopFrom(ContextImpl& c, const T* m, Op op) {
+  if (c.insideBeginEnd) {
+    c.setError(GL_INVALID_OPERATION);
+    return;
+  }
+  if (m) onTop(c, op);
+}
+
 }  // namespace
 
 void Context::MatrixMode(GLenum mode) {
@@ -66,28 +77,28 @@ void Context::PopMatrix() {
 
 void Context::LoadIdentity() { onTop(*impl_, [](Matrix& m) { return apiLoadIdentity(m); }); }
 void Context::LoadMatrixf(const GLfloat* m) {
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiLoadMatrixf(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiLoadMatrixf(t, m); });
 }
 void Context::LoadMatrixd(const GLdouble* m) {
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiLoadMatrixd(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiLoadMatrixd(t, m); });
 }
 void Context::MultMatrixf(const GLfloat* m) {
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiMultMatrixf(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiMultMatrixf(t, m); });
 }
 void Context::MultMatrixd(const GLdouble* m) {
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiMultMatrixd(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiMultMatrixd(t, m); });
 }
 void Context::LoadTransposeMatrixf(const GLfloat* m) {
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiLoadTransposeMatrixf(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiLoadTransposeMatrixf(t, m); });
 }
 void Context::LoadTransposeMatrixd(const GLdouble* m) {
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiLoadTransposeMatrixd(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiLoadTransposeMatrixd(t, m); });
 }
 void Context::MultTransposeMatrixf(const GLfloat* m) {
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiMultTransposeMatrixf(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiMultTransposeMatrixf(t, m); });
 }
 void Context::MultTransposeMatrixd(const GLdouble* m) {
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiMultTransposeMatrixd(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiMultTransposeMatrixd(t, m); });
 }
 void Context::Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) {
   onTop(*impl_, [=](Matrix& t) { return apiRotatef(t, a, x, y, z); });

@@ -9,6 +9,7 @@
 
 #include "context_impl.h"
 #include "mesa_rules.h"
+#include "raster.h"
 
 namespace glff {
 
@@ -274,6 +275,26 @@ bool isColorParam(GLenum pname) {
          pname == GL_AMBIENT_AND_DIFFUSE;
 }
 
+// A null vector for glLight*v, glLightModel*v, glMaterial*v. Mesa reads it (and crashes) once the
+// enums are valid; glff ignores such a call, but records the GL_INVALID_ENUM Mesa gives for an
+// invalid enum, which Mesa checks before reading.
+void nullLightVector(ContextImpl& c, GLenum light, GLenum pname) {
+  if (!isLight(light) || !oneOf(pname, {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_POSITION, GL_SPOT_DIRECTION,
+                                        GL_SPOT_EXPONENT, GL_SPOT_CUTOFF, GL_CONSTANT_ATTENUATION,
+                                        GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION}))
+    c.setError(GL_INVALID_ENUM);
+}
+void nullLightModelVector(ContextImpl& c, GLenum pname) {
+  if (!oneOf(pname, {GL_LIGHT_MODEL_AMBIENT, GL_LIGHT_MODEL_LOCAL_VIEWER, GL_LIGHT_MODEL_TWO_SIDE,
+                     GL_LIGHT_MODEL_COLOR_CONTROL}))
+    c.setError(GL_INVALID_ENUM);
+}
+void nullMaterialVector(ContextImpl& c, GLenum face, GLenum pname) {
+  if (!oneOf(face, {GL_FRONT, GL_BACK, GL_FRONT_AND_BACK}) ||
+      !(isColorParam(pname) || pname == GL_SHININESS || pname == GL_COLOR_INDEXES))
+    c.setError(GL_INVALID_ENUM);
+}
+
 }  // namespace
 
 // --- Enables ---
@@ -300,7 +321,7 @@ GLboolean Context::IsEnabled(GLenum cap) {
 
 void Context::Lightfv(GLenum light, GLenum pname, const GLfloat* params) {
   GLFF_OUTSIDE_BEGIN_END(*impl_);
-  if (!params) return;
+  if (!params) return nullLightVector(*impl_, light, pname);
   lightfv(*impl_, light, pname, params);
 }
 void Context::Lightf(GLenum light, GLenum pname, GLfloat param) {
@@ -310,7 +331,7 @@ void Context::Lightf(GLenum light, GLenum pname, GLfloat param) {
 }
 void Context::Lightiv(GLenum light, GLenum pname, const GLint* params) {
   GLFF_OUTSIDE_BEGIN_END(*impl_);
-  if (!params) return;
+  if (!params) return nullLightVector(*impl_, light, pname);
   GLfloat p[4] = {0, 0, 0, 0};
   switch (pname) {
     case GL_AMBIENT:
@@ -336,7 +357,7 @@ void Context::Lighti(GLenum light, GLenum pname, GLint param) {
 
 void Context::LightModelfv(GLenum pname, const GLfloat* params) {
   GLFF_OUTSIDE_BEGIN_END(*impl_);
-  if (!params) return;
+  if (!params) return nullLightModelVector(*impl_, pname);
   lightModelfv(*impl_, pname, params);
 }
 void Context::LightModelf(GLenum pname, GLfloat param) {
@@ -345,7 +366,7 @@ void Context::LightModelf(GLenum pname, GLfloat param) {
 }
 void Context::LightModeliv(GLenum pname, const GLint* params) {
   GLFF_OUTSIDE_BEGIN_END(*impl_);
-  if (!params) return;
+  if (!params) return nullLightModelVector(*impl_, pname);
   GLfloat p[4] = {0, 0, 0, 0};
   if (pname == GL_LIGHT_MODEL_AMBIENT) {
     for (int i = 0; i < 4; ++i) p[i] = intToFloat(params[i]);
@@ -362,7 +383,7 @@ void Context::LightModeli(GLenum pname, GLint param) {
 // --- Materials ---
 
 void Context::Materialfv(GLenum face, GLenum pname, const GLfloat* params) {
-  if (!params) return;
+  if (!params) return nullMaterialVector(*impl_, face, pname);
   materialfv(*impl_, face, pname, params);
 }
 void Context::Materialf(GLenum face, GLenum pname, GLfloat param) {
@@ -370,7 +391,7 @@ void Context::Materialf(GLenum face, GLenum pname, GLfloat param) {
   materialfv(*impl_, face, pname, p);
 }
 void Context::Materialiv(GLenum face, GLenum pname, const GLint* params) {
-  if (!params) return;
+  if (!params) return nullMaterialVector(*impl_, face, pname);
   GLfloat p[4] = {0, 0, 0, 0};
   if (isColorParam(pname)) {
     for (int i = 0; i < 4; ++i) p[i] = intToFloat(params[i]);
@@ -409,8 +430,12 @@ void Context::ColorMaterial(GLenum face, GLenum mode) {
 void Context::GetLightfv(GLenum light, GLenum pname, GLfloat* params) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  if (!isLight(light) || !params) {
-    if (!isLight(light)) c.setError(GL_INVALID_ENUM);
+  // A null result pointer: the query runs into a scratch buffer, so its errors are Mesa's (which
+  // would write through the null pointer where there is no error).
+  GLfloat scratch[4];
+  if (!params) params = scratch;
+  if (!isLight(light)) {
+    c.setError(GL_INVALID_ENUM);
     return;
   }
   const LightSource& l = c.lighting.lights[light - GL_LIGHT0];
@@ -436,7 +461,8 @@ void Context::GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
     c.setError(GL_INVALID_ENUM);
     return;
   }
-  if (!params) return;
+  GLfloat scratch[4];  // a null result pointer, as in glGetLightfv
+  if (!params) params = scratch;
   const Material& m = c.lighting.material[face == GL_BACK ? 1 : 0];
   switch (pname) {
     case GL_AMBIENT: std::copy(m.ambient.begin(), m.ambient.end(), params); break;
@@ -487,7 +513,7 @@ void Context::DepthMask(GLboolean flag) {
 void Context::ClearDepth(GLclampd depth) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  c.depth.clear = std::clamp(depth, 0.0, 1.0);
+  c.depth.clear = mesa::clampLikeMesa(depth, 0.0, 1.0);  // NaN clears to 0, as in Mesa
 }
 
 void Context::ClearColor(GLclampf r, GLclampf g, GLclampf b, GLclampf a) {
@@ -506,13 +532,8 @@ void Context::Clear(GLbitfield mask) {
   }
   c.flushVertices();
   Framebuffer& fb = c.fb;
-  int x0 = 0, y0 = 0, x1 = fb.width, y1 = fb.height;
-  if (c.scissor.enabled) {
-    x0 = std::max(x0, c.scissor.x);
-    x1 = std::min(x1, c.scissor.x + c.scissor.width);
-    y0 = std::max(y0, fb.height - (c.scissor.y + c.scissor.height));
-    y1 = std::min(y1, fb.height - c.scissor.y);
-  }
+  int x0, y0, x1, y1;
+  writableRect(c, x0, y0, x1, y1);
   if (x0 >= x1 || y0 >= y1) return;
   if (mask & GL_COLOR_BUFFER_BIT) {
     if (fb.storage == ColorStorage::Unorm8) {
@@ -546,9 +567,11 @@ void Context::Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
     return;
   }
   c.flushVertices();
-  // Mesa clamps to MAX_VIEWPORT_DIMS (16384 for llvmpipe).
-  c.viewport.x = x;
-  c.viewport.y = y;
+  // Mesa clamps the size to MAX_VIEWPORT_DIMS (16384 for llvmpipe) and, as llvmpipe exposes
+  // ARB_viewport_array, the origin to the viewport bounds [-32768, 32767] (clamp_viewport in
+  // main/viewport.c). The bounds also keep window coordinates inside the rasterizer's fixed point.
+  c.viewport.x = std::clamp(x, -32768, 32767);
+  c.viewport.y = std::clamp(y, -32768, 32767);
   c.viewport.width = std::min<GLsizei>(width, 16384);
   c.viewport.height = std::min<GLsizei>(height, 16384);
 }
@@ -557,8 +580,8 @@ void Context::DepthRange(GLclampd nearVal, GLclampd farVal) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   c.flushVertices();
-  c.viewport.nearVal = std::clamp(nearVal, 0.0, 1.0);
-  c.viewport.farVal = std::clamp(farVal, 0.0, 1.0);
+  c.viewport.nearVal = mesa::clampLikeMesa(nearVal, 0.0, 1.0);  // SATURATE: NaN gives 0
+  c.viewport.farVal = mesa::clampLikeMesa(farVal, 0.0, 1.0);
 }
 
 void Context::Scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
@@ -578,7 +601,10 @@ void Context::Scissor(GLint x, GLint y, GLsizei width, GLsizei height) {
 void Context::PointSize(GLfloat size) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  if (!(size > 0.0f)) {
+  // Mesa tests `size <= 0`, so a NaN size is accepted (and rasterizes as 1 pixel); an unchanged
+  // size returns before the test (main/points.c).
+  if (c.pointSize == size) return;
+  if (size <= 0.0f) {
     c.setError(GL_INVALID_VALUE);
     return;
   }
@@ -589,7 +615,9 @@ void Context::PointSize(GLfloat size) {
 void Context::LineWidth(GLfloat width) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  if (!(width > 0.0f)) {
+  // As glPointSize: a NaN width is accepted (main/lines.c), and draws as width 1.
+  if (c.lineWidth == width) return;
+  if (width <= 0.0f) {
     c.setError(GL_INVALID_VALUE);
     return;
   }
@@ -763,7 +791,9 @@ void Context::AlphaFunc(GLenum func, GLclampf ref) {
   if (func < GL_NEVER || func > GL_ALWAYS) return c.setError(GL_INVALID_ENUM);
   c.flushVertices();
   c.colorOps.alphaFunc = func;
-  c.colorOps.alphaRef = std::clamp(ref, 0.0f, 1.0f);  // glAlphaFunc clamps the reference (alpha.c)
+  // Kept unclamped: st hands llvmpipe AlphaRefUnclamped, which clamps it only for RGBA8 buffers
+  // (fragment_ops.h alphaPasses).
+  c.colorOps.alphaRef = ref;
 }
 
 void Context::ColorMask(GLboolean r, GLboolean g, GLboolean b, GLboolean a) {

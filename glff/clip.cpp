@@ -46,8 +46,10 @@ int clipTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v
   in[2] = v2;
   for (int i = 0; i < 3; ++i) inFlags[i] = (edges >> i) & 1;
   int n = 3;
+  int created = 0;  // new vertices so far (Mesa's tmpnr)
   for (int bit = 0; bit < 6 && n >= 3; ++bit) {
     if (!(planes & (1u << bit))) continue;
+    if (n >= kMaxClipVertices) return 0;
     const float* P = kPlanes[bit];
     float dp[kMaxClipVertices];
     for (int i = 0; i < n; ++i) {
@@ -62,10 +64,12 @@ int clipTriangle(const ClipVertex& v0, const ClipVertex& v1, const ClipVertex& v
       const bool prevIn = dp[i] >= 0.0f;
       const bool curIn = dp[j] >= 0.0f;
       if (prevIn) {
+        if (m >= kMaxClipVertices) return 0;
         nextFlags[m] = inFlags[i];  // prev -> (cur or the new vertex) keeps the cut edge's flag
         next[m++] = prev;
       }
       if (prevIn != curIn) {
+        if (created++ >= kMaxClipVertices + 1 || m >= kMaxClipVertices) return 0;
         const float dIn = prevIn ? dp[i] : dp[j];
         const float dOut = prevIn ? dp[j] : dp[i];
         const ClipVertex& inside = prevIn ? prev : cur;

@@ -6,7 +6,11 @@
 
 namespace glff {
 
-constexpr int kMaxClipVertices = 16;  // 3 + one per plane, with room to spare
+// Mesa's MAX_CLIPPED_VERTICES (draw_pipe_clip.c, 2 * (6 + 8 user planes) + 1): a convex triangle
+// gains at most one vertex per plane, but rounding can make the polygon alternate across a plane;
+// a clip that would pass this many vertices, or create more than this many plus one, drops the
+// triangle, as do_clip_tri does.
+constexpr int kMaxClipVertices = 29;
 
 struct ClipWindow {
   float scale[3], translate[3];

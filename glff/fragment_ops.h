@@ -11,22 +11,9 @@
 
 namespace glff {
 
-inline bool depthPasses(GLenum func, uint32_t z, uint32_t stored) {
-  switch (func) {
-    case GL_NEVER: return false;
-    case GL_LESS: return z < stored;
-    case GL_EQUAL: return z == stored;
-    case GL_LEQUAL: return z <= stored;
-    case GL_GREATER: return z > stored;
-    case GL_NOTEQUAL: return z != stored;
-    case GL_GEQUAL: return z >= stored;
-    default: return true;  // GL_ALWAYS
-  }
-}
-
-// The alpha test compares the fragment's alpha in float (GL 1.5 section 4.1.4); after the unorm
-// clamp for fixed-point buffers.
-inline bool alphaPasses(GLenum func, float a, float ref) {
+// A depth or alpha test function applied to `a` against `ref`.
+template <class T>
+inline bool compareWith(GLenum func, T a, T ref) {
   switch (func) {
     case GL_NEVER: return false;
     case GL_LESS: return a < ref;
@@ -37,6 +24,20 @@ inline bool alphaPasses(GLenum func, float a, float ref) {
     case GL_GEQUAL: return a >= ref;
     default: return true;
   }
+}
+
+inline bool depthPasses(GLenum func, uint32_t z, uint32_t stored) { return compareWith(func, z, stored); }
+
+// The alpha test (lp_build_alpha_test). st passes the unclamped reference of glAlphaFunc. On
+// RGBA8 buffers alpha and reference are clamped (NaN gives 1, the SSE min/max order) and converted
+// to unorm8, and the bytes are compared; on float buffers the floats are compared as they are, with
+// unordered compares (lp_build_cmp), so a NaN on either side passes every function but GL_NEVER.
+inline bool alphaPasses(GLenum func, float a, float ref, bool unorm) {
+  if (unorm) {
+    return compareWith<int>(func, mesa::floatToUnorm8(mesa::clamp01(a)), mesa::floatToUnorm8(mesa::clamp01(ref)));
+  }
+  if (a != a || ref != ref) return func != GL_NEVER;
+  return compareWith(func, a, ref);
 }
 
 // One blend factor as a byte, for channel c of src s (RGBA8 bytes) over dst d; `constant` is the
@@ -107,10 +108,7 @@ inline void writeFragment(const RasterState& rs, const Fragment& f) {
   const ColorOps& ops = rs.colorOps;
   const size_t index = static_cast<size_t>(f.y) * static_cast<size_t>(fb.width) + static_cast<size_t>(f.x);
   const bool unorm = fb.storage == ColorStorage::Unorm8;
-  if (ops.alphaTest) {
-    const float a = unorm ? mesa::clamp01(f.color[3]) : f.color[3];
-    if (!alphaPasses(ops.alphaFunc, a, ops.alphaRef)) return;
-  }
+  if (ops.alphaTest && !alphaPasses(ops.alphaFunc, f.color[3], ops.alphaRef, unorm)) return;
   if (rs.depthTest) {
     const uint32_t z = fb.depthBits == 16 ? mesa::floatToZ16(f.z) : mesa::floatToZ24(f.z);
     if (!depthPasses(rs.depthFunc, z, fb.depth[index])) return;

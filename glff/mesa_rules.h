@@ -46,10 +46,25 @@ inline int32_t iroundEven(float x) {
 #endif
 }
 
-// util_iround (u_math.h) on x86-64: ties away from zero after a float add. Lines and points snap
-// with it.
+// util_iround (u_math.h) on x86-64: ties away from zero after a float add, then the C cast, which
+// compiles to cvttss2si: out of range and NaN give INT_MIN there (glPointSize(NaN) relies on it).
+// Lines and points snap with it.
 inline int32_t iroundAway(float x) {
-  return x >= 0.0f ? static_cast<int32_t>(x + 0.5f) : static_cast<int32_t>(x - 0.5f);
+  const float t = x >= 0.0f ? x + 0.5f : x - 0.5f;
+#if defined(__SSE2__)
+  return _mm_cvtt_ss2si(_mm_set_ss(t));
+#else
+  if (!(t >= -2147483648.0f && t < 2147483648.0f)) return INT32_MIN;
+  return static_cast<int32_t>(t);
+#endif
+}
+
+// Mesa's CLAMP (util/macros.h): x > lo ? (x > hi ? hi : x) : lo, so NaN gives lo, where std::clamp
+// would keep the NaN. glDepthRange, glClearDepth, glAlphaFunc, the clamped clear colour and
+// st's point size and line width clamp with it.
+template <class T>
+inline T clampLikeMesa(T x, T lo, T hi) {
+  return x > lo ? (x > hi ? hi : x) : lo;
 }
 
 // --- Vertex program arithmetic (ffvertex_prog.c through prog_to_nir and gallivm) ------------------
@@ -122,9 +137,12 @@ inline float log2ApproxT(float x) {
 template <bool Fma>
 inline float exp2ApproxT(float x) {
   // lp_build_exp2: clamp to [-126.99999, 128] (2^128 is +inf: an overflowing pow stays infinite),
-  // split into integer and fractional parts, 2^ip from exponent bits.
+  // split into integer and fractional parts, 2^ip from exponent bits. The clamp keeps a NaN
+  // (GALLIVM_NAN_RETURN_NAN_FIRST_NONNAN) and the polynomial of a NaN fraction is NaN: a NaN
+  // shininess or spot exponent makes the colour NaN, which the vertex clamp turns into 1.
+  if (x != x) return x;
   if (x > 128.0f) x = 128.0f;
-  if (!(x >= -126.99999f)) x = -126.99999f;
+  if (x < -126.99999f) x = -126.99999f;
   const float ip = std::floor(x);
   const float f = x - ip;
   const float twoIp = detail::asFloat(static_cast<uint32_t>(static_cast<int>(ip) + 127) << 23);

@@ -297,7 +297,8 @@ class Assembler {
 
 void drawBatch(ContextImpl& ctx) {
   VertexBatch& batch = ctx.batch;
-  if (batch.prims.empty() || ctx.fb.width == 0) {
+  // Nothing to draw: no primitive, no vertex (glBegin/glEnd around nothing), or no pixels.
+  if (batch.prims.empty() || batch.size() == 0 || ctx.fb.width == 0) {
     batch.clear();
     return;
   }

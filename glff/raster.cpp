@@ -14,23 +14,31 @@
 
 namespace glff {
 
+void writableRect(const ContextImpl& ctx, int& x0, int& y0, int& x1, int& y1) {
+  const int w = ctx.fb.width, h = ctx.fb.height;
+  x0 = y0 = 0;
+  x1 = w;
+  y1 = h;
+  if (!ctx.scissor.enabled) return;
+  // The box's far edges are sums of GLints, which Mesa computes in int and so wraps on overflow
+  // (st_update_scissor, _mesa_intersect_scissor_bounding_box); the rest is done in 64 bits.
+  auto wrappedSum = [](int a, int b) {
+    return static_cast<int32_t>(static_cast<uint32_t>(a) + static_cast<uint32_t>(b));
+  };
+  const int64_t sx0 = ctx.scissor.x, sx1 = wrappedSum(ctx.scissor.x, ctx.scissor.width);
+  // GL window rows run bottom up; the buffer's top down.
+  const int64_t sy0 = int64_t(h) - wrappedSum(ctx.scissor.y, ctx.scissor.height);
+  const int64_t sy1 = int64_t(h) - ctx.scissor.y;
+  x0 = static_cast<int>(std::clamp<int64_t>(sx0, 0, w));
+  x1 = static_cast<int>(std::clamp<int64_t>(sx1, 0, w));
+  y0 = static_cast<int>(std::clamp<int64_t>(sy0, 0, h));
+  y1 = static_cast<int>(std::clamp<int64_t>(sy1, 0, h));
+}
+
 RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
   RasterState rs;
   rs.fb = &ctx.fb;
-  rs.x0 = 0;
-  rs.y0 = 0;
-  rs.x1 = ctx.fb.width;
-  rs.y1 = ctx.fb.height;
-  if (ctx.scissor.enabled) {
-    // The scissor box is in GL window coordinates (y up); the buffer rows run top down.
-    const int sx0 = ctx.scissor.x, sx1 = ctx.scissor.x + ctx.scissor.width;
-    const int sy0 = ctx.fb.height - (ctx.scissor.y + ctx.scissor.height);
-    const int sy1 = ctx.fb.height - ctx.scissor.y;
-    rs.x0 = std::max(rs.x0, sx0);
-    rs.x1 = std::min(rs.x1, sx1);
-    rs.y0 = std::max(rs.y0, sy0);
-    rs.y1 = std::min(rs.y1, sy1);
-  }
+  writableRect(ctx, rs.x0, rs.y0, rs.x1, rs.y1);
   rs.cullEnabled = ctx.polygon.cullEnabled;
   rs.cullFace = ctx.polygon.cullFace;
   rs.frontCcw = ctx.polygon.frontFace == GL_CCW;

@@ -31,6 +31,9 @@ struct RasterState {
 };
 
 RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds);
+// The pixels drawing and glClear may write, gallium rows: the framebuffer, cut by the scissor box
+// when the scissor test is on; [x0,x1) x [y0,y1), empty when x0 >= x1 or y0 >= y1.
+void writableRect(const ContextImpl& ctx, int& x0, int& y0, int& x1, int& y1);
 
 // Draws one triangle. `provoking` is the vertex whose colours flat shading uses. `setupFtz` says
 // whether setup runs with denormals flushed (direct draws) or not (draw-pipeline output).

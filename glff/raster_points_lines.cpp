@@ -43,7 +43,7 @@ void rasterPoint(const RasterState& rs, const ClipVertex& v) {
   mesa::DenormalMode::set(true);
   if (!std::isfinite(v.win[0]) || !std::isfinite(v.win[1])) return;
   float size = rs.pointSize;
-  size = std::clamp(size, 0.0f, 255.0f);
+  size = mesa::clampLikeMesa(size, 0.0f, 255.0f);  // st's CLAMP to [MinSize, MaxSize]: NaN gives 0
   // The 1/256-snapped size rounded to an integer, ties down, at least 1.
   const int fixedWidth = std::max(mesa::kFixedOne, (mesa::iroundAway(size * 256.0f) + 127) & ~255);
   const int iw = fixedWidth / mesa::kFixedOne;
@@ -80,7 +80,8 @@ void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v
   const float area = dx * dx + dy * dy;
   if (area == 0.0f) return;
   const float ooa = 1.0f / area;
-  const int wInt = mesa::iroundAway(std::max(1.0f, std::clamp(rs.lineWidth, 1.0f, 255.0f)));
+  // st clamps to [1, 255] (a NaN width becomes 1), lp_setup_line takes MAX2(1.0, width).
+  const int wInt = mesa::iroundAway(std::max(1.0f, mesa::clampLikeMesa(rs.lineWidth, 1.0f, 255.0f)));
   const int fw = 256 * wInt;
   auto S = [](float a) { return static_cast<int64_t>(mesa::iroundAway(256.0f * a)); };
 

@@ -14,6 +14,7 @@ glff_unit_test(raster_test)
 glff_unit_test(mesa_rules_test)
 glff_unit_test(api_test)
 glff_unit_test(arrays_test)
+glff_unit_test(robustness_test)
 
 # The OSMesa drop-in end to end (needs Mesa's OSMesa and GLU to compare against).
 if(GLFF_BUILD_CONFORMANCE)

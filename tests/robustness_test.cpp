@@ -1,0 +1,228 @@
+// Bad input: null pointers, NaN and infinite arguments, sums that overflow, degenerate draws. Each
+// test is a bug that the API fuzzer (tests/fuzz/fuzz_api.cpp) or the robustness audit found; the
+// expected values are Mesa 22.3 llvmpipe's, checked against OSMesa. Under ./run sanitize the tests
+// also show that nothing here reaches undefined behaviour.
+#include <gtest/gtest.h>
+
+#include <climits>
+#include <cmath>
+#include <cstring>
+#include <limits>
+#include <vector>
+
+#include <glff/context.h>
+
+namespace glff {
+namespace {
+
+constexpr float kNaN = std::numeric_limits<float>::quiet_NaN();
+
+GLenum err(Context& gl) { return gl.GetError(); }
+
+struct Fb {
+  Context gl;
+  explicit Fb(ColorStorage s = ColorStorage::Unorm8, int w = 8, int h = 8) { gl.setFramebuffer(w, h, s); }
+  std::vector<uint8_t> rgba8() {
+    std::vector<uint8_t> v(static_cast<size_t>(gl.width()) * gl.height() * 4);
+    gl.readRGBA8(v.data(), true);
+    return v;
+  }
+  std::vector<float> rgbaF() {
+    std::vector<float> v(static_cast<size_t>(gl.width()) * gl.height() * 4);
+    gl.readRGBAFloat(v.data(), true);
+    return v;
+  }
+  int coveredPixels() {
+    const auto v = rgba8();
+    int n = 0;
+    for (size_t i = 0; i < v.size(); i += 4) n += v[i] || v[i + 1] || v[i + 2] || v[i + 3];
+    return n;
+  }
+  void triangle(float alpha = 1.0f) {
+    gl.Begin(GL_TRIANGLES);
+    gl.Color4f(1, 0.5f, 0.25f, alpha);
+    gl.Normal3f(0, 0, 1);
+    gl.Vertex2f(-1, -1);
+    gl.Vertex2f(1, -1);
+    gl.Vertex2f(0, 1);
+    gl.End();
+  }
+};
+
+// The far edge of the scissor box is x + width in int: Mesa wraps, glff overflowed (undefined) and,
+// for y, cleared rows Mesa leaves alone.
+TEST(Robustness, ScissorEdgeSumsWrapLikeMesa) {
+  Fb f;
+  f.gl.Enable(GL_SCISSOR_TEST);
+  f.gl.ClearColor(1, 0, 0, 1);
+  f.gl.Scissor(0, 2, 10, INT_MAX);  // y + height wraps negative: an empty box
+  f.gl.Clear(GL_COLOR_BUFFER_BIT);
+  EXPECT_EQ(f.coveredPixels(), 0);
+  f.gl.Scissor(3, 0, INT_MAX, 10);  // x + width wraps: empty too, for drawing as for glClear
+  f.triangle();
+  f.gl.Clear(GL_COLOR_BUFFER_BIT);
+  EXPECT_EQ(f.coveredPixels(), 0);
+  f.gl.Scissor(-5, -3, 8, 7);  // partly outside: rows 0-3 and columns 0-2 in GL coordinates
+  f.gl.Clear(GL_COLOR_BUFFER_BIT);
+  EXPECT_EQ(f.coveredPixels(), 3 * 4);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// Mesa clamps the viewport origin to llvmpipe's viewport bounds [-32768, 32767]; glff kept any
+// int, so window coordinates could leave the rasterizer's fixed-point range.
+TEST(Robustness, ViewportOriginClampedToBounds) {
+  Fb f;
+  GLint v[4];
+  f.gl.Viewport(100000, -100000, 10, 10);
+  f.gl.GetIntegerv(GL_VIEWPORT, v);
+  EXPECT_EQ(v[0], 32767);
+  EXPECT_EQ(v[1], -32768);
+  f.gl.Viewport(INT_MAX, INT_MAX, INT_MAX, INT_MAX);
+  f.gl.GetIntegerv(GL_VIEWPORT, v);
+  EXPECT_EQ(v[0], 32767);
+  EXPECT_EQ(v[2], 16384);
+  f.gl.PointSize(255);
+  f.gl.LineWidth(255);
+  f.triangle();
+  f.gl.Begin(GL_LINES);
+  f.gl.Vertex2f(-1, 0);
+  f.gl.Vertex2f(1, 0.5f);
+  f.gl.End();
+  EXPECT_EQ(f.coveredPixels(), 0);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// Mesa rejects only `size <= 0`: NaN is a valid point size and line width (both draw 1 pixel wide,
+// through st's CLAMP); glff recorded GL_INVALID_VALUE.
+TEST(Robustness, NaNPointSizeAndLineWidthAreAccepted) {
+  Fb f;
+  GLfloat v[4] = {};
+  f.gl.PointSize(kNaN);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
+  f.gl.GetFloatv(GL_POINT_SIZE, v);
+  EXPECT_TRUE(std::isnan(v[0]));
+  f.gl.Begin(GL_POINTS);
+  f.gl.Vertex2f(0.1f, 0.1f);
+  f.gl.End();
+  EXPECT_EQ(f.coveredPixels(), 1);
+  f.gl.LineWidth(kNaN);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
+  f.gl.Clear(GL_COLOR_BUFFER_BIT);
+  f.gl.Begin(GL_LINES);
+  f.gl.Vertex2f(-1, 0.1f);
+  f.gl.Vertex2f(1, 0.1f);
+  f.gl.End();
+  EXPECT_EQ(f.coveredPixels(), 8);  // one row
+  f.gl.PointSize(-1);
+  f.gl.LineWidth(0);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_INVALID_VALUE));
+}
+
+// Mesa's CLAMP gives the low bound for NaN; std::clamp kept the NaN in the state (and in glGet).
+TEST(Robustness, NaNClampsToTheLowBoundLikeMesa) {
+  Fb f;
+  GLfloat v[4] = {};
+  f.gl.DepthRange(kNaN, 1);
+  f.gl.GetFloatv(GL_DEPTH_RANGE, v);
+  EXPECT_EQ(v[0], 0.0f);
+  EXPECT_EQ(v[1], 1.0f);
+  f.gl.ClearDepth(kNaN);
+  f.gl.GetFloatv(GL_DEPTH_CLEAR_VALUE, v);
+  EXPECT_EQ(v[0], 0.0f);
+  f.gl.ClearColor(kNaN, 2, -1, 0.5f);
+  f.gl.GetFloatv(GL_COLOR_CLEAR_VALUE, v);
+  EXPECT_EQ(v[0], 0.0f);
+  EXPECT_EQ(v[1], 1.0f);
+  EXPECT_EQ(v[2], 0.0f);
+  EXPECT_EQ(v[3], 0.5f);
+}
+
+// llvmpipe's exp2 keeps a NaN exponent, so a NaN shininess (which Mesa accepts: it only rejects
+// values outside [0, 128]) makes the specular term NaN and the clamped colour 1. glff's exp2 turned
+// NaN into 2^-127.
+TEST(Robustness, NaNShininessSaturatesLikeLlvmpipe) {
+  Fb f(ColorStorage::Float);
+  const GLfloat white[4] = {1, 1, 1, 1};
+  f.gl.Enable(GL_LIGHTING);
+  f.gl.Enable(GL_LIGHT0);
+  f.gl.Materialfv(GL_FRONT, GL_SPECULAR, white);
+  f.gl.Materialf(GL_FRONT, GL_SHININESS, kNaN);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
+  f.triangle();
+  const auto px = f.rgbaF();
+  const size_t centre = (4 * 8 + 4) * 4;
+  EXPECT_EQ(px[centre], 1.0f);
+  EXPECT_EQ(px[centre + 1], 1.0f);
+}
+
+// lp_build_alpha_test compares unorm8 bytes on RGBA8 buffers and the unclamped reference on float
+// buffers; glff compared floats with a clamped reference.
+TEST(Robustness, AlphaTestInTheBuffersPrecision) {
+  {
+    Fb f;
+    f.gl.Enable(GL_ALPHA_TEST);
+    f.gl.AlphaFunc(GL_GEQUAL, 0.501f);  // 128 >= 128 as bytes
+    f.triangle(0.5f);
+    EXPECT_GT(f.coveredPixels(), 0);
+  }
+  {
+    Fb f;
+    f.gl.Enable(GL_ALPHA_TEST);
+    f.gl.AlphaFunc(GL_EQUAL, kNaN);  // a NaN reference clamps to 1: alpha 1 passes
+    f.triangle(1.0f);
+    EXPECT_GT(f.coveredPixels(), 0);
+  }
+  {
+    Fb f(ColorStorage::Float);
+    f.gl.Enable(GL_ALPHA_TEST);
+    f.gl.AlphaFunc(GL_LESS, 2.0f);  // not clamped to 1 for a float buffer
+    f.triangle(1.0f);
+    EXPECT_GT(f.coveredPixels(), 0);
+  }
+}
+
+// glBegin/glEnd around no vertex left a primitive with no vertices, which drawBatch handed to
+// memcpy as null pointers (undefined behaviour, found by UBSan under the fuzzer).
+TEST(Robustness, EmptyBeginEndDrawsNothing) {
+  Fb f;
+  f.gl.Begin(GL_TRIANGLES);
+  f.gl.End();
+  f.gl.Flush();
+  EXPECT_EQ(f.coveredPixels(), 0);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// Null vectors: Mesa checks the enums before it reads the vector (and crashes on a valid call);
+// glff ignores the valid call but records the GL_INVALID_ENUM of an invalid one, and a call not
+// allowed between glBegin and glEnd is GL_INVALID_OPERATION before the pointer is looked at.
+TEST(Robustness, NullVectorsKeepMesasEnumErrors) {
+  Fb f;
+  f.gl.Lightfv(GL_LIGHT0 + 9, GL_AMBIENT, nullptr);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_INVALID_ENUM));
+  f.gl.Lightiv(GL_LIGHT0, 0x1234, nullptr);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_INVALID_ENUM));
+  f.gl.LightModelfv(0x1234, nullptr);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_INVALID_ENUM));
+  f.gl.Materialfv(GL_FRONT, 0x1234, nullptr);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_INVALID_ENUM));
+  f.gl.GetLightfv(GL_LIGHT0, 0x1234, nullptr);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_INVALID_ENUM));
+  f.gl.GetMaterialfv(GL_FRONT, 0x1234, nullptr);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_INVALID_ENUM));
+  // Valid enums: nothing happens.
+  f.gl.Lightfv(GL_LIGHT0, GL_DIFFUSE, nullptr);
+  f.gl.Materialiv(GL_FRONT, GL_SHININESS, nullptr);
+  f.gl.GetLightfv(GL_LIGHT0, GL_DIFFUSE, nullptr);
+  f.gl.LoadMatrixf(nullptr);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
+  GLfloat d[4];
+  f.gl.GetLightfv(GL_LIGHT0, GL_DIFFUSE, d);
+  EXPECT_EQ(d[0], 1.0f);
+  f.gl.Begin(GL_POINTS);
+  f.gl.LoadMatrixf(nullptr);
+  f.gl.End();
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_INVALID_OPERATION));
+}
+
+}  // namespace
+}  // namespace glff
