@@ -62,7 +62,7 @@ struct ParamDesc {
 };
 
 template <class>
-inline constexpr bool kAlwaysFalse = false;
+[[maybe_unused]] inline constexpr bool kAlwaysFalse = false;  // clang -Wunused-const-variable misses the use
 
 template <class T>
 constexpr BaseType baseOf() {

@@ -16,6 +16,12 @@ glff_unit_test(api_test)
 glff_unit_test(arrays_test)
 glff_unit_test(robustness_test)
 
+# A short mutation-fuzz run of the API call stream (fuzz/fuzz_api.cpp through fuzz/fuzz_driver.cpp;
+# the same file is a libFuzzer target in the clang build of `./run fuzz`).
+add_executable(fuzz_api_driver fuzz/fuzz_driver.cpp fuzz/fuzz_api.cpp)
+target_link_libraries(fuzz_api_driver PRIVATE glff_objects)
+add_test(NAME fuzz_api_stream COMMAND fuzz_api_driver 4000 1 --bytes ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/api-corpus)
+
 # The OSMesa drop-in end to end (needs Mesa's OSMesa and GLU to compare against).
 if(GLFF_BUILD_CONFORMANCE)
   add_test(NAME dropin COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/dropin_test.sh ${CMAKE_BINARY_DIR} ${CMAKE_SOURCE_DIR})

@@ -1,10 +1,14 @@
 // fuzz_driver.cpp -- a self-contained mutation fuzzer around LLVMFuzzerTestOneInput, for builds
-// without libFuzzer: fuzz_driver [iterations] [seed] [seed files...].
+// without libFuzzer: fuzz_driver [iterations] [seed] [--bytes] [seed files or directories...].
 // Inputs: random bytes, random token soup, and mutations (byte flips, inserts, deletes, splices of
-// snippets and of other corpus entries) of the seed files and of built-in valid scenes.
+// snippets and of other corpus entries) of the seed files and of built-in valid scenes. With
+// --bytes (binary targets such as fuzz_api.cpp) the scene text is left out: the seeds are the files
+// alone and the snippets are edge bytes.
+#include <algorithm>
 #include <cstdint>
 #include <cstdio>
 #include <cstdlib>
+#include <filesystem>
 #include <fstream>
 #include <random>
 #include <sstream>
@@ -30,18 +34,41 @@ const char* const kSnippets[] = {"(", ")", "{", "}", "[", "]", ";", ",", "=", "+
                                  "1e", "1.5f", "GL_LIGHT0", "glLightfv", "GLfloat", "const", "&", "NULL", "M_PI",
                                  "glutSolidTeapot(", "gluPerspective(", "2147483648", "-2147483648", "1e308*10",
                                  "(GLfloat[])", "(const GLubyte *)", "#define A A A\n", "\xff", "\0", "GLdouble"};
+// Edge values for binary inputs: float NaN, +Inf, 1e38, -0, INT_MIN, 0xffff.
+const std::string kByteSnippets[] = {std::string("\x00\x00\xc0\x7f", 4), std::string("\x00\x00\x80\x7f", 4),
+                                     std::string("\x99\x76\x96\x7e", 4), std::string("\x00\x00\x00\x80", 4),
+                                     std::string("\xff\xff", 2), std::string("\x00", 1), std::string("\xff", 1),
+                                     std::string("\x7f", 1), std::string("\x80", 1)};
+
+std::string readFile(const std::filesystem::path& p) {
+  std::ifstream f(p, std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  return ss.str();
+}
 }  // namespace
 
 int main(int argc, char** argv) {
   const long iterations = argc > 1 ? std::atol(argv[1]) : 100000;
   const unsigned seed = argc > 2 ? static_cast<unsigned>(std::atol(argv[2])) : 1234;
-  std::vector<std::string> corpus(std::begin(kSeeds), std::end(kSeeds));
-  for (int i = 3; i < argc; ++i) {
-    std::ifstream f(argv[i], std::ios::binary);
-    std::stringstream ss;
-    ss << f.rdbuf();
-    corpus.push_back(ss.str());
+  const bool bytes = argc > 3 && std::string(argv[3]) == "--bytes";
+  std::vector<std::string> corpus;
+  if (!bytes) corpus.assign(std::begin(kSeeds), std::end(kSeeds));
+  std::vector<std::string> snippets;
+  if (bytes) snippets.assign(std::begin(kByteSnippets), std::end(kByteSnippets));
+  else snippets.assign(std::begin(kSnippets), std::end(kSnippets));
+  for (int i = bytes ? 4 : 3; i < argc; ++i) {
+    if (std::filesystem::is_directory(argv[i])) {
+      std::vector<std::filesystem::path> files;  // sorted: the same corpus order everywhere
+      for (const auto& e : std::filesystem::directory_iterator(argv[i]))
+        if (e.is_regular_file()) files.push_back(e.path());
+      std::sort(files.begin(), files.end());
+      for (const auto& f : files) corpus.push_back(readFile(f));
+    } else {
+      corpus.push_back(readFile(argv[i]));
+    }
   }
+  if (corpus.empty()) corpus.emplace_back();
   std::mt19937_64 rng(seed);
   auto rnd = [&](size_t n) { return n ? static_cast<size_t>(rng() % n) : 0; };
   for (long it = 0; it < iterations; ++it) {
@@ -51,7 +78,7 @@ int main(int argc, char** argv) {
       s.resize(rnd(200));
       for (char& c : s) c = static_cast<char>(rng());
     } else if (mode == 1) {
-      for (size_t k = rnd(40); k > 0; --k) s += std::string(kSnippets[rnd(std::size(kSnippets))]) + (rnd(3) ? " " : "");
+      for (size_t k = rnd(40); k > 0; --k) s += snippets[rnd(snippets.size())] + (rnd(3) && !bytes ? " " : "");
     } else {
       s = corpus[rnd(corpus.size())];
       for (size_t k = 1 + rnd(6); k > 0; --k) {
@@ -60,7 +87,7 @@ int main(int argc, char** argv) {
           case 0: if (!s.empty()) s[rnd(s.size())] = static_cast<char>(rng()); break;
           case 1: s.insert(pos, 1, static_cast<char>(rng())); break;
           case 2: s.erase(pos, rnd(8)); break;
-          case 3: s.insert(pos, kSnippets[rnd(std::size(kSnippets))]); break;
+          case 3: s.insert(pos, snippets[rnd(snippets.size())]); break;
           case 4: { const std::string& o = corpus[rnd(corpus.size())]; const size_t a = rnd(o.size() + 1); s.insert(pos, o.substr(a, rnd(40))); break; }
           case 5: if (!s.empty()) { const size_t a = rnd(s.size()); s.insert(pos, s.substr(a, rnd(20))); } break;
         }
