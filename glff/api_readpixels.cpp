@@ -113,13 +113,15 @@ void Context::ReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, GLenum
   const int64_t elem = int64_t(n) * bytes;
   int64_t rowStride = rowPixels * elem;
   if (bytes < ps.alignment) rowStride = (rowStride + ps.alignment - 1) / ps.alignment * ps.alignment;
-  uint8_t* base = static_cast<uint8_t*>(pixels) + int64_t(ps.skipRows) * rowStride + int64_t(ps.skipPixels) * elem;
 
   // The part of the rectangle inside the framebuffer.
   const int64_t x0 = std::max<int64_t>(x, 0), y0 = std::max<int64_t>(y, 0);
   const int64_t x1 = std::min<int64_t>(int64_t(x) + width, fb.width);
   const int64_t y1 = std::min<int64_t>(int64_t(y) + height, fb.height);
   if (x0 >= x1 || y0 >= y1) return;
+  // Only now: with nothing to write, pack offsets too large for any buffer (skip rows times a
+  // row length near 2^31) must not be computed at all.
+  uint8_t* base = static_cast<uint8_t*>(pixels) + int64_t(ps.skipRows) * rowStride + int64_t(ps.skipPixels) * elem;
 
   auto store = [&](uint8_t* dst, const void* src) {
     if (ps.swapBytes && bytes > 1) {

@@ -192,6 +192,19 @@ TEST(Robustness, EmptyBeginEndDrawsNothing) {
   EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+// glReadPixels of a rectangle outside the framebuffer writes nothing, so any pack state is legal
+// there; glff computed the skip offsets first, overflowing int64 for skip rows times a row length
+// near 2^31 (undefined behaviour, seen under ./run sanitize).
+TEST(Robustness, ReadPixelsOutsideTheBufferIgnoresHugePackOffsets) {
+  Fb f;
+  f.gl.PixelStorei(GL_PACK_ROW_LENGTH, INT_MAX);
+  f.gl.PixelStorei(GL_PACK_SKIP_ROWS, INT_MAX);
+  uint8_t px[4] = {7, 7, 7, 7};
+  f.gl.ReadPixels(100, 0, 1, 1, GL_RGBA, GL_FLOAT, px);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
+  EXPECT_EQ(px[0], 7);
+}
+
 // Null vectors: Mesa checks the enums before it reads the vector (and crashes on a valid call);
 // glff ignores the valid call but records the GL_INVALID_ENUM of an invalid one, and a call not
 // allowed between glBegin and glEnd is GL_INVALID_OPERATION before the pointer is looked at.
