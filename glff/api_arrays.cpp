@@ -265,6 +265,7 @@ void drawIndexed(ContextImpl& c, GLenum mode, GLsizei count, GLenum type, const 
   if (tooMany(count)) return;
   warnPrimitiveRestart(c);
   beginDraw(c, mode, true);
+  if (s.color) c.perVertexAttribs |= kAttrColor;  // the colour varies: it is in the draw's format
   const uint8_t* ip = static_cast<const uint8_t*>(indices);
   for (GLsizei k = 0; k < count; ++k) {
     int64_t i;
@@ -596,6 +597,7 @@ void Context::DrawArrays(GLenum mode, GLint first, GLsizei count) {
   // (out-of-bounds fetches), the others read normally (checked against OSMesa).
   warnPrimitiveRestart(c);
   beginDraw(c, mode, false);
+  if (s.color) c.perVertexAttribs |= kAttrColor;
   for (int64_t i = first; i < int64_t(first) + count; ++i) emitVertex(c, s, i, i < 0);
   endDraw(c);
 }

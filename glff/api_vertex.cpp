@@ -9,8 +9,6 @@ namespace glff {
 
 namespace {
 
-enum AttribBit : unsigned { kAttrColor = 1, kAttrNormal = 2, kAttrSecondary = 4, kAttrEdge = 8 };
-
 using mesa::byteToFloat;
 using mesa::ubyteToFloat;
 using mesa::shortToFloat;

@@ -26,6 +26,9 @@ namespace glff {
     }                                      \
   } while (0)
 
+// Per-vertex attributes of the pending draw (ContextImpl::perVertexAttribs).
+enum AttribBit : unsigned { kAttrColor = 1, kAttrNormal = 2, kAttrSecondary = 4, kAttrEdge = 8 };
+
 struct ContextImpl {
   // --- GL state ---
   Lighting lighting;
@@ -64,7 +67,8 @@ struct ContextImpl {
   VertexBatch batch;
   // Set when a state call or a vertex format change ends Mesa's draw merging (vbo_merge_draws).
   bool mergeable = false;
-  // Attributes sent between glBegin and glEnd since the last flush: Mesa's vertex format.
+  // Attributes sent between glBegin and glEnd since the last flush, or read from an array by the
+  // pending array draw: Mesa's vertex format (bits of AttribBit).
   unsigned perVertexAttribs = 0;
 
   // --- Framebuffer ---

@@ -56,6 +56,8 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
   if (rs.cullEnabled && rs.cullFace == GL_BACK) rs.modeBack = rs.modeFront;
   if (rs.cullEnabled && rs.cullFace == GL_FRONT) rs.modeFront = rs.modeBack;
   rs.unfilled = rs.modeFront != GL_FILL || rs.modeBack != GL_FILL;
+  rs.constantColor = !ds.key.enabled && !(ctx.perVertexAttribs & kAttrColor);
+  for (int ch = 0; ch < 4; ++ch) rs.constant[ch] = mesa::clampLikeMesa(ctx.current.color[ch], 0.0f, 1.0f);
   return rs;
 }
 
@@ -161,7 +163,10 @@ template <bool Fma>
   Plane colorPlanes[7];
   Plane wPlane{};
   float flatColor[7];
-  if (rs.flat) {
+  const bool constant = rs.flat || rs.constantColor;
+  if (rs.constantColor) {
+    for (int ch = 0; ch < channels; ++ch) flatColor[ch] = ch < 4 ? rs.constant[ch] : 0.0f;
+  } else if (rs.flat) {
     for (int ch = 0; ch < channels; ++ch) flatColor[ch] = attr(&provoking, ch);
   } else {
     // Perspective-correct colours: planes of colour * (1/w), divided by the 1/w plane per pixel.
@@ -184,7 +189,7 @@ template <bool Fma>
         const float fx = static_cast<float>(px), fy = static_cast<float>(py);
         f.z = zPlane.at<Fma>(fx, fy);
         float col[7];
-        if (rs.flat) {
+        if (constant) {
           std::copy(flatColor, flatColor + channels, col);
         } else {
           const float rw = 1.0f / wPlane.at<Fma>(fx, fy);

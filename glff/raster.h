@@ -28,6 +28,11 @@ struct RasterState {
   // (st_atom_rasterizer.c); `unfilled` when either is not GL_FILL, which forces the draw pipeline.
   GLenum modeFront = GL_FILL, modeBack = GL_FILL;
   bool unfilled = false;
+  // Lighting off and no per-vertex colour in the draw's format: Mesa's fixed-function fragment
+  // program reads the current colour as a constant (ff_fragment_shader.cpp get_gl_Color), which
+  // STATE_CURRENT_ATTRIB_MAYBE_VP_CLAMPED saturates (NaN gives 0). No interpolation at all.
+  bool constantColor = false;
+  float constant[4] = {};
 };
 
 RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds);

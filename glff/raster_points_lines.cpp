@@ -30,7 +30,7 @@ void shadeAndWrite(const RasterState& rs, int px, int py, float z, const float* 
 }
 
 void gatherColor(const RasterState& rs, const ClipVertex& v, float* out) {
-  for (int c = 0; c < 4; ++c) out[c] = v.color[kFrontPrimary][c];
+  for (int c = 0; c < 4; ++c) out[c] = rs.constantColor ? rs.constant[c] : v.color[kFrontPrimary][c];
   for (int c = 0; c < 3; ++c) out[4 + c] = rs.colorSum ? v.color[kFrontSecondary][c] : 0.0f;
 }
 
@@ -63,7 +63,7 @@ void rasterPoint(const RasterState& rs, const ClipVertex& v) {
   }
   float color[7];
   gatherColor(rs, v, color);
-  if (!rs.flat) {
+  if (!rs.flat && !rs.constantColor) {
     // Smooth colours go through the perspective divide: (c * oow) * (1/oow), two roundings.
     const float rw = 1.0f / v.win[3];
     for (float& c : color) c = (c * v.win[3]) * rw;
@@ -180,7 +180,8 @@ void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v
   const int channels = rs.colorSum ? 7 : 4;
   LinePlane colorPlanes[7];
   LinePlane wPlane{};
-  if (!rs.flat) {
+  const bool constant = rs.flat || rs.constantColor;  // gatherColor put the constant in c2
+  if (!constant) {
     wPlane = plane(v1.win[3], v2.win[3]);
     for (int ch = 0; ch < channels; ++ch) colorPlanes[ch] = plane(c1[ch] * v1.win[3], c2[ch] * v2.win[3]);
   }
@@ -198,7 +199,7 @@ void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v
       if (!inside) continue;
       const float fx = static_cast<float>(px), fy = static_cast<float>(py);
       float col[7] = {};
-      if (rs.flat) {
+      if (constant) {
         std::copy(c2, c2 + 7, col);  // the second vertex provokes
       } else {
         const float rw = 1.0f / wPlane.at(fx, fy);

@@ -205,6 +205,56 @@ TEST(Robustness, ReadPixelsOutsideTheBufferIgnoresHugePackOffsets) {
   EXPECT_EQ(px[0], 7);
 }
 
+// Unlit, with no per-vertex colour in the draw, Mesa's fragment program reads the current colour
+// as a constant (saturated, NaN to 0) instead of interpolating it. glff interpolated: an ulp off
+// in perspective, NaN for a point at w = 1e38 (oow flushed to 0), NaN kept as 1 by the vertex
+// clamp. Found by the fuzzer's float-buffer invariant.
+TEST(Robustness, UnlitConstantColourIsNotInterpolated) {
+  {
+    Fb f(ColorStorage::Float, 32, 32);
+    f.gl.Color4f(0.3f, 0.61f, 0.97f, 1);
+    f.gl.MatrixMode(GL_PROJECTION);
+    f.gl.Frustum(-1, 1, -1, 1, 1, 100);
+    f.gl.MatrixMode(GL_MODELVIEW);
+    f.gl.Begin(GL_TRIANGLES);
+    f.gl.Vertex3f(-1, -1, -1.1f);
+    f.gl.Vertex3f(30, -1, -50);
+    f.gl.Vertex3f(0, 1, -3);
+    f.gl.End();
+    const auto px = f.rgbaF();
+    int covered = 0, exact = 0;
+    for (size_t i = 0; i < px.size(); i += 4) {
+      if (px[i + 3] == 0.0f) continue;
+      ++covered;
+      exact += px[i] == 0.3f && px[i + 1] == 0.61f && px[i + 2] == 0.97f;
+    }
+    EXPECT_GT(covered, 50);
+    EXPECT_EQ(exact, covered);
+  }
+  {
+    Fb f(ColorStorage::Float);
+    f.gl.Begin(GL_POINTS);
+    f.gl.Vertex4f(0, 0, 0, 1e38f);
+    f.gl.End();
+    for (float v : f.rgbaF()) EXPECT_TRUE(std::isfinite(v));
+  }
+  {
+    Fb f(ColorStorage::Float);
+    f.gl.Color4f(2, -1, kNaN, 0.5f);
+    const size_t centre = (4 * 8 + 4) * 4;
+    f.gl.Begin(GL_TRIANGLES);
+    f.gl.Vertex2f(-1, -1);
+    f.gl.Vertex2f(1, -1);
+    f.gl.Vertex2f(0, 1);
+    f.gl.End();
+    const auto px = f.rgbaF();
+    EXPECT_EQ(px[centre], 1.0f);
+    EXPECT_EQ(px[centre + 1], 0.0f);
+    EXPECT_EQ(px[centre + 2], 0.0f);  // the current colour's NaN saturates to 0
+    EXPECT_EQ(px[centre + 3], 0.5f);
+  }
+}
+
 // Null vectors: Mesa checks the enums before it reads the vector (and crashes on a valid call);
 // glff ignores the valid call but records the GL_INVALID_ENUM of an invalid one, and a call not
 // allowed between glBegin and glEnd is GL_INVALID_OPERATION before the pointer is looked at.
