@@ -247,6 +247,7 @@ class Fuzzer {
     if (std::getenv("FUZZ_API_TRACE")) {
       gl_.rec = &rec_;
       for (const char* n : {"Lightfv", "Materialfv", "LightModelfv", "Vertex3fv", "Color4fv", "Normal3fv"}) rec_.peek[n] = 4;
+      for (const char* n : {"Rectfv", "Rectiv", "Vertex2iv"}) rec_.peek[n] = 2;
       for (const char* n : {"LoadMatrixf", "LoadMatrixd", "MultMatrixf", "MultMatrixd", "LoadTransposeMatrixf",
                             "MultTransposeMatrixf", "MultTransposeMatrixd"})
         rec_.peek[n] = 16;
@@ -328,8 +329,12 @@ class Fuzzer {
       for (uint32_t z : fb.depth)
         if (z > fb.depthMax()) fail("depth value beyond the depth buffer's range");
     if (fb.storage == glff::ColorStorage::Float && !tainted_)
-      for (float v : fb.colorF)
-        if (!std::isfinite(v)) fail("NaN or Inf in the float colour buffer");
+      for (size_t i = 0; i < fb.colorF.size(); ++i)
+        if (!std::isfinite(fb.colorF[i])) {
+          std::fprintf(stderr, "pixel (%zu, %zu) of %dx%d, channel %zu: %g\n", i / 4 % fb.width, i / 4 / fb.width,
+                       fb.width, fb.height, i % 4, fb.colorF[i]);
+          fail("NaN or Inf in the float colour buffer");
+        }
   }
 
   void fillArrays(size_t from, size_t n) {
