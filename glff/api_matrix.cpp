@@ -20,6 +20,17 @@ void onTop(ContextImpl& c, Op op) {
   if (err) c.setError(static_cast<GLenum>(err));
 }
 
+// The forms that take a matrix: a null one returns at once, without flushing (main/matrix.c
+// `if (!m) return;`), but only after the glBegin/glEnd check of Mesa's dispatch.
+template <class T, class Op>
+void onTopFrom(ContextImpl& c, const T* m, Op op) {
+  if (c.insideBeginEnd) {
+    c.setError(GL_INVALID_OPERATION);
+    return;
+  }
+  if (m) onTop(c, op);
+}
+
 }  // namespace
 
 void Context::exec_MatrixMode(GLenum mode) {
@@ -77,35 +88,35 @@ std::array<T, 16> copy16(const T* m) {
 
 void Context::exec_LoadMatrixf(const GLfloat* m) {
   if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.LoadMatrixf(a.data()); })) return;
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiLoadMatrixf(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiLoadMatrixf(t, m); });
 }
 void Context::exec_LoadMatrixd(const GLdouble* m) {
   if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.LoadMatrixd(a.data()); })) return;
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiLoadMatrixd(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiLoadMatrixd(t, m); });
 }
 void Context::exec_MultMatrixf(const GLfloat* m) {
   if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.MultMatrixf(a.data()); })) return;
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiMultMatrixf(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiMultMatrixf(t, m); });
 }
 void Context::exec_MultMatrixd(const GLdouble* m) {
   if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.MultMatrixd(a.data()); })) return;
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiMultMatrixd(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiMultMatrixd(t, m); });
 }
 void Context::exec_LoadTransposeMatrixf(const GLfloat* m) {
   if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.LoadTransposeMatrixf(a.data()); })) return;
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiLoadTransposeMatrixf(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiLoadTransposeMatrixf(t, m); });
 }
 void Context::exec_LoadTransposeMatrixd(const GLdouble* m) {
   if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.LoadTransposeMatrixd(a.data()); })) return;
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiLoadTransposeMatrixd(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiLoadTransposeMatrixd(t, m); });
 }
 void Context::exec_MultTransposeMatrixf(const GLfloat* m) {
   if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.MultTransposeMatrixf(a.data()); })) return;
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiMultTransposeMatrixf(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiMultTransposeMatrixf(t, m); });
 }
 void Context::exec_MultTransposeMatrixd(const GLdouble* m) {
   if (m && !listCompileState(*impl_, [a = copy16(m)](Context& x) { x.MultTransposeMatrixd(a.data()); })) return;
-  if (m) onTop(*impl_, [m](Matrix& t) { return apiMultTransposeMatrixd(t, m); });
+  onTopFrom(*impl_, m, [m](Matrix& t) { return apiMultTransposeMatrixd(t, m); });
 }
 void Context::exec_Rotatef(GLfloat a, GLfloat x, GLfloat y, GLfloat z) {
   onTop(*impl_, [=](Matrix& t) { return apiRotatef(t, a, x, y, z); });

@@ -490,6 +490,58 @@ bool listMaterial(ContextImpl& c, GLenum face, GLenum pname, const float* params
   return L.executeToo();
 }
 
+bool ListNames::contains(GLuint n) const {
+  auto it = ranges_.upper_bound(n);
+  if (it == ranges_.begin()) return false;
+  --it;
+  return n < it->second;
+}
+
+void ListNames::erase(uint64_t first, uint64_t end) {
+  auto it = ranges_.upper_bound(first);
+  if (it != ranges_.begin()) --it;
+  while (it != ranges_.end() && it->first < end) {
+    const uint64_t a = it->first, b = it->second;
+    if (b <= first) {
+      ++it;
+      continue;
+    }
+    it = ranges_.erase(it);
+    if (a < first) ranges_[a] = first;
+    if (b > end) {
+      ranges_[end] = b;
+      break;
+    }
+  }
+}
+
+void ListNames::insert(uint64_t first, uint64_t end) {
+  erase(first, end);
+  auto it = ranges_.emplace(first, end).first;
+  auto next = std::next(it);
+  if (next != ranges_.end() && next->first == end) {
+    it->second = next->second;
+    ranges_.erase(next);
+  }
+  if (it != ranges_.begin()) {
+    auto prev = std::prev(it);
+    if (prev->second == first) {
+      prev->second = it->second;
+      ranges_.erase(it);
+    }
+  }
+}
+
+GLuint ListNames::firstFree(uint64_t count) const {
+  constexpr uint64_t kLast = ~GLuint(0) - 1;  // the largest name _mesa_HashFindFreeKeyBlock tries
+  uint64_t candidate = 1;
+  for (const auto& [a, b] : ranges_) {
+    if (a >= candidate + count) break;
+    candidate = std::max(candidate, b);
+  }
+  return candidate + count - 1 <= kLast ? static_cast<GLuint>(candidate) : 0;
+}
+
 // --- The list entry points (dlist.c) ---
 
 namespace {
@@ -546,6 +598,7 @@ void Context::exec_EndList() {
   if (L.useLoopback)
     for (auto& node : L.building->nodes) node->loopback = true;
   L.lists[L.name] = std::move(L.building);
+  L.names.insert(L.name, uint64_t(L.name) + 1);
   L.maxKey = std::max(L.maxKey, L.name);
   L.name = 0;
   L.mode = 0;
@@ -647,18 +700,9 @@ GLuint Context::exec_GenLists(GLsizei range) {
   ListState& L = c.lists;
   // _mesa_HashFindFreeKeyBlock: above the largest name used so far, else the first free block.
   constexpr GLuint kMaxName = ~GLuint(0) - 1;
-  GLuint base = 0;
-  if (kMaxName - static_cast<GLuint>(range) > L.maxKey) {
-    base = L.maxKey + 1;
-  } else {
-    GLuint run = 0;
-    for (GLuint key = 1; key != kMaxName && !base; ++key) {
-      run = L.lists.count(key) ? 0 : run + 1;
-      if (run == static_cast<GLuint>(range)) base = key - run + 1;
-    }
-    if (!base) return 0;
-  }
-  for (GLsizei i = 0; i < range; ++i) L.lists[base + i] = std::make_shared<DisplayList>();  // reserved, empty
+  const GLuint base = kMaxName - static_cast<GLuint>(range) > L.maxKey ? L.maxKey + 1 : L.names.firstFree(range);
+  if (!base) return 0;
+  L.names.insert(base, uint64_t(base) + static_cast<uint64_t>(range));  // reserved (empty lists in Mesa)
   L.maxKey = std::max(L.maxKey, base + static_cast<GLuint>(range) - 1);
   return base;
 }
@@ -670,6 +714,7 @@ void Context::exec_DeleteLists(GLuint list, GLsizei range) {
   if (range < 0) return c.setError(GL_INVALID_VALUE);
   auto& lists = c.lists.lists;
   const uint64_t end = uint64_t(list) + static_cast<uint64_t>(range);
+  c.lists.names.erase(list, end);
   if (static_cast<uint64_t>(range) <= lists.size()) {
     for (uint64_t i = list; i < end; ++i) lists.erase(static_cast<GLuint>(i));
   } else {
@@ -684,7 +729,7 @@ GLboolean Context::exec_IsList(GLuint list) {
     c.setError(GL_INVALID_OPERATION);
     return GL_FALSE;
   }
-  return list != 0 && c.lists.lists.count(list) ? GL_TRUE : GL_FALSE;
+  return c.lists.names.contains(list) ? GL_TRUE : GL_FALSE;
 }
 
 void Context::exec_ListBase(GLuint base) {

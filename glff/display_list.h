@@ -12,6 +12,7 @@
 
 #include <cstdint>
 #include <functional>
+#include <map>
 #include <memory>
 #include <unordered_map>
 #include <vector>
@@ -65,9 +66,24 @@ struct DisplayList {
   std::vector<std::shared_ptr<VertexNode>> nodes;
 };
 
+// The list names in use, stored or reserved by glGenLists, as disjoint half-open ranges: an absurd
+// glGenLists or glDeleteLists range costs nothing.
+class ListNames {
+ public:
+  bool contains(GLuint n) const;
+  void insert(uint64_t first, uint64_t end);
+  void erase(uint64_t first, uint64_t end);
+  // The lowest name from which `count` names are free, 0 if there is none below 2^32 - 1.
+  GLuint firstFree(uint64_t count) const;
+
+ private:
+  std::map<uint64_t, uint64_t> ranges_;  // first -> end
+};
+
 // What glNewList/glEndList and glCallList need (ctx->ListState and ctx->List in Mesa).
 struct ListState {
-  std::unordered_map<GLuint, std::shared_ptr<const DisplayList>> lists;
+  std::unordered_map<GLuint, std::shared_ptr<const DisplayList>> lists;  // the stored lists
+  ListNames names;
   GLuint base = 0;  // glListBase
   GLuint maxKey = 0;  // the largest name ever stored (_mesa_HashTable MaxKey: glGenLists starts above it)
   int callDepth = 0;

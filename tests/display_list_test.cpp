@@ -37,6 +37,22 @@ TEST(DisplayList, NamesAreReservedConsecutivelyAndDeleted) {
   EXPECT_EQ(gl.GetError(), kNoError);
 }
 
+TEST(DisplayList, AbsurdRangesCostNothing) {
+  Context gl;
+  const GLuint a = gl.GenLists(0x7fffffff);  // two billion reserved names
+  EXPECT_EQ(a, 1u);
+  EXPECT_TRUE(gl.IsList(0x7fffffff));
+  EXPECT_FALSE(gl.IsList(0x80000000u));
+  gl.DeleteLists(100, 0x7ffff000);
+  EXPECT_TRUE(gl.IsList(99));
+  EXPECT_FALSE(gl.IsList(100));
+  EXPECT_TRUE(gl.IsList(0x7fffffff));
+  // No room above the largest name: the first free block of that size, searched from 1.
+  EXPECT_EQ(gl.GenLists(0x7fffffff), 0x80000000u);
+  EXPECT_EQ(gl.GenLists(200), 100u);
+  EXPECT_EQ(gl.GetError(), kNoError);
+}
+
 TEST(DisplayList, NewListAndEndListErrors) {
   Context gl;
   gl.NewList(0, GL_COMPILE);
