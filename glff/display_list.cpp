@@ -649,7 +649,11 @@ int64_t callListsName(GLenum type, const void* lists, GLsizei i) {
     case GL_UNSIGNED_SHORT: return load(GLushort{});
     case GL_INT: return load(GLint{});
     case GL_UNSIGNED_INT: return load(GLuint{});
-    case GL_FLOAT: return static_cast<int>(load(GLfloat{}));  // (int) of the float, as Mesa casts
+    case GL_FLOAT: {
+      // Mesa's (int) cast: x86's cvttss2si truncates, and gives INT_MIN for NaN or out of range.
+      const float f = load(GLfloat{});
+      return f > -2147483648.0f && f < 2147483648.0f ? static_cast<int>(f) : INT32_MIN;
+    }
     case GL_2_BYTES: return ub[2 * i] * 256 + ub[2 * i + 1];
     case GL_3_BYTES: return ub[3 * i] * 65536 + ub[3 * i + 1] * 256 + ub[3 * i + 2];
     default: return int64_t(ub[4 * i]) * 16777216 + ub[4 * i + 1] * 65536 + ub[4 * i + 2] * 256 + ub[4 * i + 3];

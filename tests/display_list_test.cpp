@@ -3,6 +3,8 @@
 // conformance/scenes/lists and by the API differential test.
 #include <gtest/gtest.h>
 
+#include <cmath>
+
 #include <glff/context.h>
 
 namespace glff {
@@ -174,6 +176,8 @@ TEST(DisplayList, CallListsTypesAndBase) {
   gl.CallLists(-1, GL_FLOAT, f);
   EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_VALUE));
   gl.CallLists(1, GL_FLOAT, nullptr);  // nothing to do
+  const GLfloat absurd[] = {-3.7e19f, 1e30f, NAN};
+  gl.CallLists(3, GL_FLOAT, absurd);  // names outside int: (int) gives INT_MIN, no list there
   gl.CallList(0);
   EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_VALUE));
   gl.PushAttrib(GL_LIST_BIT);
