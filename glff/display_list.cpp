@@ -72,11 +72,12 @@ void compileNode(VertexNode& n) {
   std::vector<ListPrim> prims = n.prims;
   ListPrim& last = prims.back();
   if (last.mode == GL_LINE_LOOP) {  // convert_line_loop_to_strip
-    if (last.end) {
-      n.vertices.push_back(n.vertices[last.start]);
+    if (last.end && last.count > 0) {
+      const ListVertex first = n.vertices[last.start];  // a copy: push_back may reallocate
+      n.vertices.push_back(first);
       ++last.count;
     }
-    if (!last.begin) {
+    if (!last.begin && last.count > 0) {
       ++last.start;
       --last.count;
     }
