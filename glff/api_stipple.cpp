@@ -90,6 +90,12 @@ void setStipple(ContextImpl& c, const StipplePattern& p) {
 
 void Context::exec_PolygonStipple(const GLubyte* mask) {
   ContextImpl& c = *impl_;
+  // Between glBegin and glEnd nothing is read: the error comes first (save_PolygonStipple too).
+  if (listRecording(c)) {
+    if (listInsideBeginEnd(c)) return listCompileError(c, GL_INVALID_OPERATION);
+  } else {
+    GLFF_OUTSIDE_BEGIN_END(c);
+  }
   if (!mask) {  // no buffer objects: a null pointer unpacks nothing
     GLFF_OUTSIDE_BEGIN_END(c);
     c.flushVertices();
