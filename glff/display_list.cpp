@@ -16,6 +16,20 @@ namespace {
 // MAX_LIST_NESTING (main/config.h): deeper glCallList calls are ignored.
 constexpr int kMaxListNesting = 64;
 
+// One attribute of a vertex from a call's values (bit: one VertexAttribBit).
+void setAttrib(ListVertex& x, unsigned bit, const float* v) {
+  switch (bit) {
+    case kAttribNormal: std::copy(v, v + 3, x.normal); break;
+    case kAttribColor: std::copy(v, v + 4, x.color); break;
+    case kAttribSecondary: std::copy(v, v + 3, x.secondary); break;
+    case kAttribEdge: x.edge = v[0] != 0.0f; break;
+    case kAttribFog: x.fog = v[0]; break;
+    default:
+      for (int i = 0; i < kMaterialAttribs; ++i)
+        if (bit == (kAttribMaterial0 << i)) std::copy(v, v + 4, x.material[i]);
+  }
+}
+
 // A GL error found while compiling is stored in the list and raised when it runs
 // (_mesa_compile_error); with GL_COMPILE_AND_EXECUTE the executed call raises it now as well.
 void compileError(ContextImpl& c, GLenum error) {
@@ -391,34 +405,13 @@ void listAttrib(ContextImpl& c, unsigned bit, const float* v) {
     if (!n.vertices.empty()) ListCompiler::wrap(c, bit);
     L.node->format |= bit;
   }
-  ListVertex& x = L.vtx;
-  switch (bit) {
-    case kAttribNormal: std::copy(v, v + 3, x.normal); break;
-    case kAttribColor: std::copy(v, v + 4, x.color); break;
-    case kAttribSecondary: std::copy(v, v + 3, x.secondary); break;
-    case kAttribEdge: x.edge = v[0] != 0.0f; break;
-    case kAttribFog: x.fog = v[0]; break;
-    default:
-      for (int i = 0; i < kMaterialAttribs; ++i)
-        if (bit == (kAttribMaterial0 << i)) std::copy(v, v + 4, x.material[i]);
-  }
+  setAttrib(L.vtx, bit, v);
 }
 
 void listSeen(ContextImpl& c, unsigned bit, const float* v) {
   ListState& L = c.lists;
   L.known |= bit;
-  ListVertex from;
-  switch (bit) {
-    case kAttribColor: std::copy(v, v + 4, from.color); break;
-    case kAttribNormal: std::copy(v, v + 3, from.normal); break;
-    case kAttribSecondary: std::copy(v, v + 3, from.secondary); break;
-    case kAttribEdge: from.edge = v[0] != 0.0f; break;
-    case kAttribFog: from.fog = v[0]; break;
-    default:
-      for (int i = 0; i < kMaterialAttribs; ++i)
-        if (bit == (kAttribMaterial0 << i)) std::copy(v, v + 4, from.material[i]);
-  }
-  ListCompiler::copyAttribs(L.seen, from, bit);
+  setAttrib(L.seen, bit, v);
 }
 
 void listVertex(ContextImpl& c, const float pos[4]) {
