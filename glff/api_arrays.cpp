@@ -369,9 +369,16 @@ void compileDraw(Context& self, GLenum mode, GLsizei count, GLenum modeError, El
   if (GLenum e = drawModeError(mode, drawable)) return listCompileError(c, e);
   if (count < 0) return listCompileError(c, GL_INVALID_VALUE);
   if (modeError) return listCompileError(c, modeError);
-  if (!drawable) return;
+  if (!drawable || tooMany(count)) return;  // the same limit as the immediate draw
+  // With no array that glArrayElement reads enabled, every element is an empty call: the loop
+  // would add nothing to the list but time (2^24 calls).
+  const auto& A = c.arrays.a;
+  bool reads = false;
+  for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kFogCoordArray, kEdgeFlagArray, kVertexArray})
+    reads |= A[k].enabled;
   listBegin(c, mode, /*noCurrentUpdate=*/true);
-  for (GLsizei k = 0; k < count; ++k) self.ArrayElement(element(k));
+  if (reads)
+    for (GLsizei k = 0; k < count; ++k) self.ArrayElement(element(k));
   listEnd(c);
 }
 

@@ -55,6 +55,25 @@ TEST(DisplayList, AbsurdRangesCostNothing) {
   EXPECT_EQ(gl.GetError(), kNoError);
 }
 
+// Found by the libFuzzer run in CI: glDrawArrays compiled with two billion elements and no array
+// enabled looped over every empty element (past libFuzzer's 20 s), and with a vertex array it
+// would have built a list of that many vertices. Both now cost nothing; a hang here means the
+// loop is back (CTest's timeout fails the test).
+TEST(DisplayList, AbsurdDrawCountsCompileNothing) {
+  Context gl;
+  const GLuint list = gl.GenLists(1);
+  gl.NewList(list, GL_COMPILE);
+  gl.DrawArrays(GL_POINTS, 0, 0x7fffffff);  // no array enabled: every element is empty
+  const float v[3] = {0, 0, 0};
+  gl.EnableClientState(GL_VERTEX_ARRAY);
+  gl.VertexPointer(3, GL_FLOAT, 0, v);
+  gl.DrawArrays(GL_POINTS, 0, (1 << 24) + 1);  // above the draw limit: skipped with a warning
+  gl.EndList();
+  EXPECT_EQ(gl.GetError(), kNoError);
+  gl.CallList(list);
+  EXPECT_EQ(gl.GetError(), kNoError);
+}
+
 TEST(DisplayList, NewListAndEndListErrors) {
   Context gl;
   gl.NewList(0, GL_COMPILE);
