@@ -969,6 +969,57 @@ int main(int argc, char** argv) {
         gl.PopAttrib();
         all("after enable pop");
       });
+    // glLineStipple: the factor clamps, any pattern, the enable, the queries, begin/end, and the
+    // line group and enable group of the attribute stack (with GL_LINE_SMOOTH, which they restore).
+    const GLenum lineQueries[] = {GL_LINE_STIPPLE, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT, GL_LINE_WIDTH,
+                                  GL_LINE_SMOOTH};
+    for (const Setup& st : {s8, sf})
+      R.run("line stipple state", st, [&](auto& gl, auto& r) {
+        auto all = [&](const char* what) {
+          r.err(what);
+          for (GLenum e : lineQueries) r.get(e);
+        };
+        all("defaults");
+        gl.LineStipple(3, 0x1234);
+        all("LineStipple");
+        gl.LineStipple(0, 0xffff);
+        all("factor 0");
+        gl.LineStipple(-7, 0x8001);
+        all("negative factor");
+        gl.LineStipple(100000, 0x0);
+        all("huge factor");
+        gl.LineStipple(256, 0xf0f0);
+        gl.Enable(GL_LINE_STIPPLE);
+        all("enabled");
+        gl.Begin(GL_LINES);
+        gl.LineStipple(2, 0x00ff);
+        gl.End();
+        all("inside Begin/End");
+        gl.PushAttrib(GL_LINE_BIT);
+        gl.LineStipple(5, 0x5555);
+        gl.Disable(GL_LINE_STIPPLE);
+        gl.Enable(GL_LINE_SMOOTH);
+        gl.LineWidth(3.0f);
+        all("before line pop");
+        gl.PopAttrib();
+        all("after line pop");
+        gl.PushAttrib(GL_ENABLE_BIT);
+        gl.Disable(GL_LINE_STIPPLE);
+        gl.LineStipple(7, 0x7777);
+        gl.PopAttrib();
+        all("after enable pop");
+        gl.PushAttrib(GL_LINE_BIT);
+        gl.LineStipple(7, 0x7777);  // unchanged: marks nothing, so the pop restores nothing
+        gl.PopAttrib();
+        all("after unchanged pop");
+        const GLuint list = gl.GenLists(1);
+        gl.NewList(list, GL_COMPILE);
+        gl.LineStipple(9, 0x0909);
+        gl.EndList();
+        all("compiled");
+        gl.CallList(list);
+        all("called");
+      });
     // glPolygonStipple / glGetPolygonStipple under unpack and pack modes: skip pixels (bit shifts),
     // LSB first, row length, alignment, skip rows; the pack side writes into a pre-filled buffer.
     {

@@ -95,8 +95,9 @@ class Generator {
       case 24: {
         static const GLbitfield masks[] = {GL_LIGHTING_BIT, GL_ENABLE_BIT, GL_ALL_ATTRIB_BITS, GL_POLYGON_BIT | GL_DEPTH_BUFFER_BIT,
                                            GL_TRANSFORM_BIT | GL_VIEWPORT_BIT, GL_CURRENT_BIT | GL_COLOR_BUFFER_BIT,
-                                           GL_FOG_BIT | GL_HINT_BIT, GL_POLYGON_STIPPLE_BIT | GL_ENABLE_BIT};
-        const GLbitfield m = masks[pick(8)];
+                                           GL_FOG_BIT | GL_HINT_BIT, GL_POLYGON_STIPPLE_BIT | GL_ENABLE_BIT,
+                                           GL_LINE_BIT, GL_LINE_BIT | GL_ENABLE_BIT};
+        const GLbitfield m = masks[pick(10)];
         return CALL("PushAttrib " + std::to_string(m), gl.PushAttrib(m));
       }
       case 26: {
@@ -115,6 +116,15 @@ class Generator {
         return CALL("Fogfv colour", gl.Fogfv(GL_FOG_COLOR, v));
       }
       case 28: {
+        if (pick(2)) {
+          // Factors outside [1, 256] are clamped; an all-ones pattern turns the stage off.
+          static const GLint factors[] = {-3, 0, 1, 2, 3, 5, 256, 300};
+          const GLint f = factors[pick(8)];
+          const GLushort p = pick(4) == 0 ? 0xffff : static_cast<GLushort>(pick(0x10000));
+          if (pick(2)) return CALL("LineStipple " + std::to_string(f) + " " + std::to_string(p), gl.LineStipple(f, p));
+          return CALL("LineStipple+Enable " + std::to_string(f) + " " + std::to_string(p),
+                      gl.LineStipple(f, p); gl.Enable(GL_LINE_STIPPLE));
+        }
         const float f = 3.0f * val(), u = pick(3) == 0 ? 0.0f : 1000.0f * val();
         return CALL("PolygonOffset", gl.PolygonOffset(f, u));
       }
@@ -272,7 +282,7 @@ class Generator {
     static const GLenum caps[] = {GL_LIGHTING, GL_LIGHT0, GL_LIGHT1, GL_COLOR_MATERIAL, GL_NORMALIZE,
                                   GL_RESCALE_NORMAL, GL_CULL_FACE, GL_DEPTH_TEST, 0x1234, GL_LIGHT0 + 8,
                                   GL_FOG, GL_POLYGON_OFFSET_FILL, GL_POLYGON_OFFSET_LINE, GL_POLYGON_OFFSET_POINT,
-                                  GL_POLYGON_STIPPLE};
+                                  GL_POLYGON_STIPPLE, GL_LINE_STIPPLE, GL_LINE_STIPPLE};
     return caps[pick(sizeof caps / sizeof caps[0])];
   }
   GLenum light() { return pick(10) == 0 ? GL_LIGHT0 + 8 : GL_LIGHT0 + pick(8); }

@@ -13,7 +13,7 @@ Enables enablesOf(const ContextImpl& c) {
   Enables e{c.lighting.enabled, c.lighting.colorMaterialEnabled, c.lighting.normalize, c.lighting.rescaleNormal,
             c.polygon.cullEnabled, c.depth.test, c.scissor.enabled, c.dither, c.colorOps.blend,
             c.colorOps.alphaTest, c.fog.enabled, c.polygon.offsetFill, c.polygon.offsetLine,
-            c.polygon.offsetPoint, c.polygon.stipple, {}, c.storedCaps};
+            c.polygon.offsetPoint, c.polygon.stipple, c.lineStipple.enabled, {}, c.storedCaps};
   for (int i = 0; i < kMaxLights; ++i) e.lights[i] = c.lighting.lights[i].enabled;
   return e;
 }
@@ -38,6 +38,7 @@ void restoreEnables(ContextImpl& c, const Enables& e) {
   c.polygon.offsetLine = e.offsetLine;
   c.polygon.offsetPoint = e.offsetPoint;
   c.polygon.stipple = e.polygonStipple;
+  c.lineStipple.enabled = e.lineStipple;
   // Mesa 22.3 saves the per-light enables in the enable group but pop_enable_group never restores
   // them (attrib.c); the lighting group does.
   c.storedCaps = e.stored;
@@ -53,7 +54,7 @@ void Context::exec_PushAttrib(GLbitfield mask) {
   if (mask & (GL_LIGHTING_BIT | GL_CURRENT_BIT)) c.materialPending = false;  // FLUSH_CURRENT (attrib.c)
   stack.push_back(AttribFrame{mask, c.popAttribState, c.current, enablesOf(c), c.lighting, c.matrixMode, c.lighting.normalize,
                         c.lighting.rescaleNormal, c.polygon, c.depth, c.colorOps, c.clearColor, c.dither,
-                        c.viewport, c.scissor, c.pointSize, c.lineWidth, c.fog, c.hints,
+                        c.viewport, c.scissor, c.pointSize, c.lineWidth, c.lineStipple, c.fog, c.hints,
                               c.polygonStipple, c.lists.base});
   c.popAttribState = 0;
 }
@@ -128,8 +129,21 @@ void Context::exec_PopAttrib() {
   if (m & GL_VIEWPORT_BIT) c.viewport = s.viewport;
   if (m & GL_SCISSOR_BIT) c.scissor = s.scissor;
   if (m & GL_POINT_BIT) c.pointSize = s.pointSize;
-  if (m & GL_LINE_BIT) c.lineWidth = s.lineWidth;
+  if (m & GL_LINE_BIT) {
+    c.lineWidth = s.lineWidth;
+    c.lineStipple = s.lineStipple;  // the enable, factor and pattern
+  }
   if (m & GL_LIST_BIT) c.lists.base = s.listBase;
+  // The recorded-only capabilities that these groups restore as well (attrib.c _mesa_PopAttrib).
+  static constexpr struct { GLbitfield group; GLenum cap; } kGroupCaps[] = {
+      {GL_LINE_BIT, GL_LINE_SMOOTH}, {GL_POINT_BIT, GL_POINT_SMOOTH}, {GL_POLYGON_BIT, GL_POLYGON_SMOOTH},
+      {GL_COLOR_BUFFER_BIT, GL_COLOR_LOGIC_OP}, {GL_COLOR_BUFFER_BIT, GL_INDEX_LOGIC_OP}};
+  for (const auto& g : kGroupCaps) {
+    if (!(m & g.group)) continue;
+    const auto saved = s.enables.stored.find(g.cap);
+    const bool on = saved != s.enables.stored.end() && saved->second;
+    c.storedCaps[g.cap] = on;
+  }
   c.popAttribState = s.oldPopAttribState;
 }
 

@@ -224,6 +224,8 @@ bool query(ContextImpl& c, GLenum pname, Value& out) {
     case GL_POLYGON_OFFSET_UNITS: out.set(Kind::Float, {c.polygon.offsetUnits}); return true;
     case GL_POINT_SIZE: out.set(Kind::Float, {c.pointSize}); return true;
     case GL_LINE_WIDTH: out.set(Kind::Float, {c.lineWidth}); return true;
+    case GL_LINE_STIPPLE_PATTERN: out.set(Kind::Int, {double(c.lineStipple.pattern)}); return true;
+    case GL_LINE_STIPPLE_REPEAT: out.set(Kind::Int, {double(c.lineStipple.factor)}); return true;
     // Framebuffer: RGBA8 or RGBA32F colour; depth and stencil as configured.
     case GL_RED_BITS: case GL_GREEN_BITS: case GL_BLUE_BITS: case GL_ALPHA_BITS:
       out.set(Kind::Int, {unorm ? 8.0 : 32.0});
@@ -384,7 +386,7 @@ bool knownUntracked(GLenum pname) {
   static const GLenum known[] = {
       GL_CURRENT_INDEX, GL_CURRENT_TEXTURE_COORDS, GL_CURRENT_RASTER_COLOR, GL_CURRENT_RASTER_INDEX,
       GL_CURRENT_RASTER_TEXTURE_COORDS, GL_CURRENT_RASTER_POSITION, GL_CURRENT_RASTER_POSITION_VALID,
-      GL_CURRENT_RASTER_DISTANCE, GL_LINE_STIPPLE_PATTERN, GL_LINE_STIPPLE_REPEAT,
+      GL_CURRENT_RASTER_DISTANCE,
       GL_ACCUM_CLEAR_VALUE, GL_STENCIL_CLEAR_VALUE,
       GL_STENCIL_FUNC, GL_STENCIL_VALUE_MASK, GL_STENCIL_FAIL, GL_STENCIL_PASS_DEPTH_FAIL,
       GL_STENCIL_PASS_DEPTH_PASS, GL_STENCIL_REF, GL_STENCIL_WRITEMASK, GL_ATTRIB_STACK_DEPTH,

@@ -37,7 +37,6 @@ const std::map<GLenum, const char*>& storedOnlyCaps() {
       {GL_COLOR_SUM, "GL_COLOR_SUM"},
       {GL_INDEX_LOGIC_OP, "GL_INDEX_LOGIC_OP"},
       {GL_LINE_SMOOTH, "GL_LINE_SMOOTH"},
-      {GL_LINE_STIPPLE, "GL_LINE_STIPPLE"},
       {GL_MULTISAMPLE, "GL_MULTISAMPLE"},
       {GL_POINT_SMOOTH, "GL_POINT_SMOOTH"},
       {GL_POLYGON_SMOOTH, "GL_POLYGON_SMOOTH"},
@@ -79,6 +78,7 @@ bool* capability(ContextImpl& c, GLenum cap) {
     case GL_POLYGON_OFFSET_LINE: return &c.polygon.offsetLine;
     case GL_POLYGON_OFFSET_POINT: return &c.polygon.offsetPoint;
     case GL_POLYGON_STIPPLE: return &c.polygon.stipple;
+    case GL_LINE_STIPPLE: return &c.lineStipple.enabled;
   }
   if (storedOnlyCaps().count(cap)) return &c.storedCaps[cap];
   return nullptr;
@@ -711,6 +711,18 @@ void Context::exec_LineWidth(GLfloat width) {
     return;
   }
   setState(c, GL_LINE_BIT, c.lineWidth, width);
+}
+
+void Context::exec_LineStipple(GLint factor, GLushort pattern) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  // No error for any factor: it is clamped to [1, 256], and an unchanged value marks no group.
+  factor = std::clamp(factor, 1, 256);
+  if (c.lineStipple.factor == factor && c.lineStipple.pattern == pattern) return;
+  c.flushVertices();
+  c.changed(GL_LINE_BIT);
+  c.lineStipple.factor = factor;
+  c.lineStipple.pattern = pattern;
 }
 
 void Context::exec_Hint(GLenum target, GLenum mode) {

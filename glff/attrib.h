@@ -10,7 +10,7 @@ namespace glff {
 // The enables GL_ENABLE_BIT covers, gathered so one copy can be saved and restored.
 struct Enables {
   bool lighting, colorMaterial, normalize, rescale, cull, depthTest, scissor, dither, blend, alphaTest, fog;
-  bool offsetFill, offsetLine, offsetPoint, polygonStipple;
+  bool offsetFill, offsetLine, offsetPoint, polygonStipple, lineStipple;
   std::array<bool, kMaxLights> lights;
   std::map<GLenum, bool> stored;
 };
@@ -31,6 +31,7 @@ struct AttribFrame {
   Viewport viewport;
   Scissor scissor;
   float pointSize, lineWidth;
+  LineStipple lineStipple;
   Fog fog;
   Hints hints;
   StipplePattern polygonStipple;

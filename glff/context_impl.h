@@ -57,6 +57,9 @@ struct ContextImpl {
   bool dither = true;  // stored for glIsEnabled; neither llvmpipe nor softpipe dithers
   float pointSize = 1.0f;
   float lineWidth = 1.0f;
+  LineStipple lineStipple;
+  // The state Mesa's draw module keeps across draws: the line-stipple stage's counter (pipeline.cpp).
+  uint32_t drawStippleCounter = 0;
   // GL_MULTISAMPLE starts enabled (GL 1.5 table 6.14; glIsEnabled says so in Mesa).
   std::map<GLenum, bool> storedCaps{{GL_MULTISAMPLE, true}};  // valid capabilities glff records but does not act on yet
   std::vector<AttribFrame> attribStack;  // glPushAttrib

@@ -9,7 +9,8 @@
 //   Assembler::draw()     below             primitives from the ten modes, provoking vertex,
 //                                           the draw-pipeline decision, clipping (clip.cpp), and
 //                                           the draw module's stages for unfilled polygons (cull,
-//                                           twoside, polygon offset, flatshade, unfilled)
+//                                           twoside, polygon offset, flatshade, unfilled) and
+//                                           line stipple
 //   rasterTriangle()      raster.cpp        snapping, facing, culling, coverage, interpolation,
 //                                           llvmpipe's own polygon offset
 //   rasterPoint/Line()    raster_points_lines.cpp
@@ -19,6 +20,8 @@
 // A fragment's colour is computed in the rasterizers (interpolation of the clamped vertex colours
 // that lightVertices produced, or the constant current colour), shaded by shadeFragment and
 // converted in writeFragment.
+#include <cmath>
+#include <cstdint>
 #include <cstring>
 #include <vector>
 
@@ -31,15 +34,19 @@ namespace glff {
 
 namespace {
 
-// llvmpipe's draw module runs a non-indexed draw in pieces of at most this many vertices
-// (draw_pt_vsplit.c); the clipping decision is made per piece.
+// llvmpipe's draw module runs a draw in pieces (draw_pt_vsplit.c); the clipping decision is made
+// per piece. A non-indexed draw of up to kVsplitMaxVertices is one piece, an indexed one of up to
+// kVsplitSegment. Longer draws are cut into pieces of kVsplitMaxVertices (non-indexed) or
+// kVsplitSegment (indexed) vertices, but fans, polygons and line loops always into pieces of
+// kVsplitSegment (one fewer for loops, which add the closing vertex).
 constexpr uint32_t kVsplitMaxVertices = 4096;
-constexpr uint32_t kVsplitIndexedSegment = 1024;
+constexpr uint32_t kVsplitSegment = 1024;
 
 class Assembler {
  public:
-  Assembler(const DerivedState& ds, const VertexBatch& in, const VertexOutputs& out, const RasterState& rs)
-      : ds_(ds), in_(in), out_(out), rs_(rs), rsStippled_(rs) {
+  Assembler(const DerivedState& ds, const VertexBatch& in, const VertexOutputs& out, const RasterState& rs,
+            uint32_t& stippleCounter)
+      : ds_(ds), in_(in), out_(out), rs_(rs), stippleCounter_(stippleCounter), rsStippled_(rs) {
     for (int i = 0; i < 3; ++i) {
       window_.scale[i] = ds.vpScale[i];
       window_.translate[i] = ds.vpTranslate[i];
@@ -71,36 +78,51 @@ class Assembler {
     if (p.count < first) return;
     const uint32_t count = p.count - (p.count - first) % incr;  // drop an incomplete last primitive
     indexed_ = p.indexed;
-    const uint32_t maxVertices = p.indexed ? kVsplitIndexedSegment : kVsplitMaxVertices;
+    const uint32_t maxVertices = p.indexed ? kVsplitSegment : kVsplitMaxVertices;
+    splitBefore_ = splitAfter_ = false;
     if (count <= maxVertices) {
       run(p.mode, p.start, count, pipelineNeeded(p.start, count));
       return;
     }
-    // Long draws: pieces of `seg` vertices; strips overlap by first - incr, fans and polygons
-    // repeat vertex 0 in every piece.
-    const uint32_t seg = maxVertices - (maxVertices - first) % incr;
+    // Long draws (draw_split_tmp.h): pieces of `seg` vertices; strips overlap by first - incr, fans
+    // and polygons repeat vertex 0 in every piece, a line loop is drawn as strips of one vertex
+    // fewer and the last piece closes it back to vertex 0. The pieces after the first continue the
+    // primitive (DRAW_SPLIT_BEFORE), those before the last go on (DRAW_SPLIT_AFTER).
     const bool fan = p.mode == GL_TRIANGLE_FAN || p.mode == GL_POLYGON;
+    const bool loop = p.mode == GL_LINE_LOOP;
+    const uint32_t room = loop ? kVsplitSegment - 1 : fan ? kVsplitSegment : maxVertices;
+    uint32_t seg = room - (room - first) % incr;
+    // A strip piece holds an even number of triangles, so that the next starts with the same winding.
+    if (p.mode == GL_TRIANGLE_STRIP && !(((seg - first) / incr) & 1)) seg -= incr;
+    std::vector<uint32_t> idx;
+    auto piece = [&](GLenum mode, bool before, bool after) {
+      splitBefore_ = before;
+      splitAfter_ = after;
+      bool clipped = false;
+      for (uint32_t i : idx) clipped |= out_.mask[i] != 0;
+      remap_ = idx.data();
+      run(mode, 0, static_cast<uint32_t>(idx.size()), clipped);
+      remap_ = nullptr;
+    };
     if (!fan) {
       for (uint32_t at = 0;; at += seg - (first - incr)) {
         const uint32_t len = std::min(seg, count - at);
-        run(p.mode, p.start + at, len, pipelineNeeded(p.start + at, len));
-        if (at + len >= count) break;
+        const bool last = at + len >= count;
+        idx.clear();
+        for (uint32_t i = 0; i < len; ++i) idx.push_back(p.start + at + i);
+        if (loop && last && at > 0) idx.push_back(p.start);
+        piece(loop ? GL_LINE_STRIP : p.mode, at > 0, !last);
+        if (last) break;
       }
       return;
     }
-    std::vector<uint32_t> idx;
     for (uint32_t at = 1;; at += seg - 2) {
       const uint32_t len = std::min(seg - 1, count - at);
+      const bool last = at + len >= count;
       idx.assign(1, p.start);
-      bool clipped = out_.mask[p.start] != 0;
-      for (uint32_t i = 0; i < len; ++i) {
-        idx.push_back(p.start + at + i);
-        clipped |= out_.mask[p.start + at + i] != 0;
-      }
-      remap_ = idx.data();
-      run(p.mode, 0, len + 1, clipped);
-      remap_ = nullptr;
-      if (at + len >= count) break;
+      for (uint32_t i = 0; i < len; ++i) idx.push_back(p.start + at + i);
+      piece(p.mode, at > 1, !last);
+      if (last) break;
     }
   }
 
@@ -111,8 +133,18 @@ class Assembler {
   const RasterState& rs_;
   ClipWindow window_;
   bool indexed_ = false;
-  // Vertex indices of a fan piece (vertex 0 followed by a window), or null.
+  // Vertex indices of a piece of a long draw, or null.
   const uint32_t* remap_ = nullptr;
+  // Whether the piece being drawn continues a split primitive, or is continued by the next.
+  bool splitBefore_ = false, splitAfter_ = false;
+  // The line-stipple stage's pattern counter (draw_pipe_stipple.c), kept by the context from one
+  // draw to the next as the stage keeps it: it runs on along a strip and around a polygon's edges,
+  // and is reset, while the stage is in the pipeline, by the primitives that carry
+  // DRAW_PIPE_RESET_STIPPLE and by every point and filled triangle that reaches the stage.
+  uint32_t& stippleCounter_;
+  void resetStipple() {
+    if (rs_.lineStipple) stippleCounter_ = 0;
+  }
   // The draw module's offset stage: what its first triangle since the last flush chose.
   bool offsetChosen_ = false;
   float offsetFactor_ = 0.0f, offsetUnits_ = 0.0f;
@@ -178,9 +210,11 @@ class Assembler {
     if (mode >= GL_TRIANGLES) pipeline |= rs_.trianglePipeline;
     // Edge flags of each decomposed triangle (bit i: edge v_i -> v_i+1 is a polygon edge), as
     // draw_decompose_tmp.h sets them; only unfilled polygons read them.
+    // Which of them reset the line-stipple counter: every triangle of the three triangle modes, the
+    // first of each quad, the first of each polygon piece.
     constexpr unsigned kE0 = 1, kE1 = 2, kE2 = 4;
-    auto tri = [&](uint32_t i0, uint32_t i1, uint32_t i2, unsigned edges = 7u) {
-      triangle(index(b, i0), index(b, i1), index(b, i2), pipeline, edges);
+    auto tri = [&](uint32_t i0, uint32_t i1, uint32_t i2, unsigned edges = 7u, bool reset = true) {
+      triangle(index(b, i0), index(b, i1), index(b, i2), pipeline, edges, reset);
     };
     switch (mode) {
       case GL_TRIANGLES:
@@ -193,13 +227,15 @@ class Assembler {
         for (uint32_t i = 2; i < n; ++i) tri(0, i - 1, i);
         break;
       case GL_POLYGON:
-        for (uint32_t i = 2; i < n; ++i) tri(i - 1, i, 0, kE0 | (i == 2 ? kE2 : 0) | (i == n - 1 ? kE1 : 0));
+        // The edges back to vertex 0 are the polygon's only at its true start and end.
+        for (uint32_t i = 2; i < n; ++i)
+          tri(i - 1, i, 0, kE0 | (i == 2 && !splitBefore_ ? kE2 : 0) | (i == n - 1 && !splitAfter_ ? kE1 : 0), i == 2);
         break;
       case GL_QUADS:
         for (uint32_t i = 0; i + 3 < n; i += 4) {
           if (pipeline || ds_.flat || indexed_) {
             tri(i, i + 1, i + 3, kE0 | kE2);
-            tri(i + 1, i + 2, i + 3, kE0 | kE1);
+            tri(i + 1, i + 2, i + 3, kE0 | kE1, false);
           } else {
             // rect(v0,v1,v2,v0,v2,v3): the diagonal 0-2 of non-indexed smooth unclipped draws.
             tri(i, i + 1, i + 2);
@@ -211,7 +247,7 @@ class Assembler {
         for (uint32_t i = 0; i + 3 < n; i += 2) {
           if (pipeline) {
             tri(i + 2, i, i + 3, kE0 | kE2);
-            tri(i, i + 1, i + 3, kE0 | kE1);
+            tri(i, i + 1, i + 3, kE0 | kE1, false);
           } else {
             tri(i, i + 1, i + 3);
             tri(i + 2, i, i + 3);
@@ -221,18 +257,20 @@ class Assembler {
       case GL_POINTS:
         for (uint32_t i = 0; i < n; ++i) point(index(b, i));
         break;
+      // Line stipple sends every line through the draw pipeline. Each separate line resets the
+      // stipple counter, a strip or loop only at its first line (not in a continuing piece).
       case GL_LINES:
-        for (uint32_t i = 0; i + 1 < n; i += 2) line(index(b, i), index(b, i + 1), pipeline);
+        for (uint32_t i = 0; i + 1 < n; i += 2) line(index(b, i), index(b, i + 1), pipeline, true);
         break;
       case GL_LINE_STRIP:
       case GL_LINE_LOOP:
-        for (uint32_t i = 1; i < n; ++i) line(index(b, i - 1), index(b, i), pipeline);
-        if (mode == GL_LINE_LOOP && n >= 2) line(index(b, n - 1), index(b, 0), pipeline);
+        for (uint32_t i = 1; i < n; ++i) line(index(b, i - 1), index(b, i), pipeline, i == 1 && !splitBefore_);
+        if (mode == GL_LINE_LOOP && n >= 2) line(index(b, n - 1), index(b, 0), pipeline, false);
         break;
     }
   }
 
-  void triangle(uint32_t i0, uint32_t i1, uint32_t i2, bool pipeline, unsigned edges) {
+  void triangle(uint32_t i0, uint32_t i1, uint32_t i2, bool pipeline, unsigned edges, bool reset) {
     ClipVertex v[3];
     vertex(i0, v[0]);
     vertex(i1, v[1]);
@@ -244,7 +282,7 @@ class Assembler {
     const uint32_t orMask = v[0].mask | v[1].mask | v[2].mask;
     if (v[0].mask & v[1].mask & v[2].mask) return;  // wholly outside one plane
     if (orMask == 0) {
-      pipelineTriangle(v[0], v[1], v[2], v[2], edges);
+      pipelineTriangle(v[0], v[1], v[2], v[2], edges, reset);
       return;
     }
     ClipVertex poly[kMaxClipVertices];
@@ -253,10 +291,11 @@ class Assembler {
     // The clipped polygon is emitted as a fan whose last vertex is poly[0]; flat shading copies
     // the original provoking vertex's colours to it. Fan triangle i keeps the polygon edge
     // poly[i-1] -> poly[i]; only the first has poly[0] -> poly[1], only the last poly[n-1] -> poly[0].
+    // The first resets the line-stipple counter, whatever the triangle's own flag (emit_poly).
     for (int i = 2; i < n; ++i) {
       const unsigned e = (polyEdges[i - 1] ? 1u : 0u) | (i == n - 1 && polyEdges[n - 1] ? 2u : 0u) |
                          (i == 2 && polyEdges[0] ? 4u : 0u);
-      pipelineTriangle(poly[i - 1], poly[i], poly[0], v[2], e);
+      pipelineTriangle(poly[i - 1], poly[i], poly[0], v[2], e, i == 2);
     }
   }
 
@@ -264,7 +303,7 @@ class Assembler {
   // llvmpipe's own fixed-point cull (draw_pipe_cull.c); unfilled polygons then go through the
   // twoside, flatshade and unfilled stages (draw_pipe_twoside.c, _flatshade.c, _unfilled.c).
   void pipelineTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, const ClipVertex& prov,
-                        unsigned edges) {
+                        unsigned edges, bool reset) {
     const float ex = a.win[0] - c.win[0], ey = a.win[1] - c.win[1];
     const float fx = b.win[0] - c.win[0], fy = b.win[1] - c.win[1];
     const float det = ex * fy - ey * fx;
@@ -282,13 +321,13 @@ class Assembler {
       rasterTriangle(rs_, a, b, c, prov, /*setupFtz=*/false);
       return;
     }
-    drawStagesTriangle(a, b, c, prov, edges, det);
+    drawStagesTriangle(a, b, c, prov, edges, det, reset);
   }
 
   // The draw module's stages after the cull stage, on copies of the vertices: twoside, offset,
   // flatshade, unfilled (draw_pipe_validate.c validate_pipeline builds them in this order).
   void drawStagesTriangle(const ClipVertex& a, const ClipVertex& b, const ClipVertex& c, const ClipVertex& prov,
-                          unsigned edges, float det) {
+                          unsigned edges, float det, bool reset) {
     ClipVertex v[3] = {a, b, c};
     ClipVertex p = prov;
     // twoside: back-facing by the float determinant (det * sign < 0, sign -1 for CCW fronts;
@@ -318,6 +357,7 @@ class Assembler {
       for (ClipVertex& x : v) std::memcpy(x.color, p.color, sizeof x.color);
     if (!rs_.unfilled) {
       bindStipple();
+      resetStipple();  // stipple_reset_tri
       rasterTriangle(rs_, v[0], v[1], v[2], p, /*setupFtz=*/false);
       return;
     }
@@ -326,18 +366,83 @@ class Assembler {
     const GLenum mode = front ? rs_.modeFront : rs_.modeBack;
     if (mode == GL_FILL) {
       bindStipple();
+      resetStipple();
       rasterTriangle(rs_, v[0], v[1], v[2], v[2], /*setupFtz=*/false);
     } else if (mode == GL_LINE) {
       // Each edge needs its polygon-edge flag and its start vertex's edge flag; the order and
-      // direction (2->0, 0->1, 1->2) decide the diamond rule and the interpolation base.
-      if ((edges & 4) && v[2].edgeflag) emitUnfilled(true, v[2], v[0]);
-      if ((edges & 1) && v[0].edgeflag) emitUnfilled(true, v[0], v[1]);
-      if ((edges & 2) && v[1].edgeflag) emitUnfilled(true, v[1], v[2]);
+      // direction (2->0, 0->1, 1->2) decide the diamond rule, the interpolation base and where the
+      // stipple pattern runs from.
+      if (reset) resetStipple();
+      auto edge = [&](const ClipVertex& from, const ClipVertex& to) {
+        if (!rs_.lineStipple) return emitUnfilled(true, from, to);
+        stippleLine(from, to, [&](const ClipVertex& s, const ClipVertex& e) { emitUnfilled(true, s, e); });
+      };
+      if ((edges & 4) && v[2].edgeflag) edge(v[2], v[0]);
+      if ((edges & 1) && v[0].edgeflag) edge(v[0], v[1]);
+      if ((edges & 2) && v[1].edgeflag) edge(v[1], v[2]);
     } else {
-      if ((edges & 1) && v[0].edgeflag) emitUnfilled(false, v[0], v[0]);
-      if ((edges & 2) && v[1].edgeflag) emitUnfilled(false, v[1], v[1]);
-      if ((edges & 4) && v[2].edgeflag) emitUnfilled(false, v[2], v[2]);
+      auto vertexPoint = [&](const ClipVertex& x) {
+        resetStipple();  // stipple_reset_point
+        emitUnfilled(false, x, x);
+      };
+      if ((edges & 1) && v[0].edgeflag) vertexPoint(v[0]);
+      if ((edges & 2) && v[1].edgeflag) vertexPoint(v[1]);
+      if ((edges & 4) && v[2].edgeflag) vertexPoint(v[2]);
     }
+  }
+
+  // The line-stipple stage (draw_pipe_stipple.c stipple_line): the line's length in pixels is its
+  // larger window extent, max(|dx|, |dy|) (its Euclidean length for smooth lines); pixel i along it is on when bit ((counter + i) / factor)
+  // mod 16 of the pattern is set. Each run of on pixels is emitted as a line from t0 to t1 of the
+  // way, its vertices interpolated linearly in window space (screen_interp: position with 1/w,
+  // colours and fog coordinate alike); the counter then moves on by the length rounded up.
+  template <class Emit>
+  void stippleLine(const ClipVertex& a, const ClipVertex& b, Emit emit) {
+    const float x0 = a.win[0], x1 = b.win[0], y0 = a.win[1], y1 = b.win[1];
+    float length;
+    if (rs_.lineRectangular) {
+      const float dx = x1 - x0, dy = y1 - y0;
+      length = std::sqrt(dx * dx + dy * dy);
+    } else {
+      const float dx = x0 > x1 ? x0 - x1 : x1 - x0;
+      const float dy = y0 > y1 ? y0 - y1 : y1 - y0;
+      length = dx > dy ? dx : dy;  // MAX2: a NaN dx gives dy
+    }
+    // ceilf converted to int; beyond int's range x86's conversion gives INT_MIN, which draws
+    // nothing and moves the counter by 2^31 (window coordinates this long cannot come from a
+    // clipped line inside a viewport, but a line inside the guard band can be long).
+    int intLength = 0;
+    if (std::isfinite(length)) {
+      const float up = std::ceil(length);
+      intLength = up < 2147483648.0f ? static_cast<int>(up) : INT32_MIN;
+    }
+    auto segment = [&](float t0, float t1) {
+      ClipVertex s = a, e = b;
+      if (t0 > 0.0f) screenInterp(s, t0, a, b);
+      if (t1 < 1.0f) screenInterp(e, t1, a, b);
+      emit(s, e);
+    };
+    const unsigned factor = rs_.lineStippleFactor;
+    const unsigned pattern = rs_.lineStipplePattern;
+    float start = 0.0f;
+    bool state = false;
+    for (int i = 0; i < intLength; ++i) {
+      const bool on = (pattern >> (((stippleCounter_ + static_cast<uint32_t>(i)) / factor) & 0xfu)) & 1u;
+      if (on == state) continue;
+      if (state) segment(start / length, static_cast<float>(i) / length);
+      else start = static_cast<float>(i);
+      state = on;
+    }
+    if (state && start < length) segment(start / length, 1.0f);
+    stippleCounter_ += static_cast<uint32_t>(intLength);
+  }
+
+  static void screenInterp(ClipVertex& out, float t, const ClipVertex& a, const ClipVertex& b) {
+    auto mix = [t](float u, float v) { return u + t * (v - u); };
+    for (int i = 0; i < 4; ++i) out.win[i] = mix(a.win[i], b.win[i]);
+    for (int s = 0; s < 4; ++s)
+      for (int c = 0; c < 4; ++c) out.color[s][c] = mix(a.color[s][c], b.color[s][c]);
+    out.fog = mix(a.fog, b.fog);
   }
 
   void point(uint32_t i) const {
@@ -347,7 +452,7 @@ class Assembler {
     rasterPoint(rs_, v);
   }
 
-  void line(uint32_t i0, uint32_t i1, bool pipeline) const {
+  void line(uint32_t i0, uint32_t i1, bool pipeline, bool reset) {
     ClipVertex v[2];
     vertex(i0, v[0]);
     vertex(i1, v[1]);
@@ -359,7 +464,12 @@ class Assembler {
       // Flat lines keep the provoking (second) endpoint's colour even when it was clipped.
       if (ds_.flat) std::memcpy(v[1].color, provoking, sizeof provoking);
     }
-    rasterLine(rs_, v[0], v[1]);
+    if (!rs_.lineStipple) return rasterLine(rs_, v[0], v[1]);
+    // The flatshade stage before the stipple stage gives both ends the provoking colours, so that
+    // every piece is drawn in them.
+    if (ds_.flat) std::memcpy(v[0].color, v[1].color, sizeof v[0].color);
+    if (reset) stippleCounter_ = 0;
+    stippleLine(v[0], v[1], [&](const ClipVertex& s, const ClipVertex& e) { rasterLine(rs_, s, e); });
   }
 };
 
@@ -395,7 +505,7 @@ void drawBatch(ContextImpl& ctx) {
   viewportAndClipMask(ds, out, n);
 
   const RasterState rs = makeRasterState(ctx, ds);
-  Assembler assembler(ds, batch, out, rs);
+  Assembler assembler(ds, batch, out, rs, ctx.drawStippleCounter);
   // Mesa hands consecutive primitives of one mode to llvmpipe as one multi-draw
   // (st_draw_gallium_multimode), so the draw module is flushed where the mode changes.
   GLenum lastMode = ~0u;

@@ -64,10 +64,24 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
     // st_update_polygon_stipple: invert_stipple by the framebuffer height.
     for (int i = 0; i < 32; ++i) rs.stippleRows[i] = ctx.polygonStipple[(ctx.fb.height - 1 - i) & 31];
   }
-  rs.drawStages = rs.unfilled || rs.polyStipple;
+  // st_update_rasterizer: line stipple is on only with a pattern other than all ones.
+  rs.lineStipple = ctx.lineStipple.enabled && ctx.lineStipple.pattern != 0xffff;
+  rs.lineStippleFactor = static_cast<unsigned>(ctx.lineStipple.factor);
+  rs.lineStipplePattern = ctx.lineStipple.pattern;
+  // Smooth points and lines are not drawn smooth yet (they warn), but their enables still move
+  // two-sided colour and polygon offset into the draw module, as llvmpipe's need_pipeline does
+  // (without multisampling, which OSMesa buffers never have).
+  auto recorded = [&](GLenum cap) {
+    const auto it = ctx.storedCaps.find(cap);
+    return it != ctx.storedCaps.end() && it->second;
+  };
+  const bool lineSmooth = recorded(GL_LINE_SMOOTH), pointSmooth = recorded(GL_POINT_SMOOTH);
+  rs.drawStages = rs.unfilled || rs.polyStipple || rs.lineStipple || lineSmooth || pointSmooth;
   rs.twoSide = twoSided && !rs.drawStages;
   rs.drawTwoSide = twoSided && rs.drawStages;
-  rs.drawFlatshade = rs.unfilled;
+  rs.drawFlatshade = rs.unfilled || rs.lineStipple || lineSmooth;  // validate_pipeline's precalc_flat
+  // st's line_rectangular: smooth lines measure the stipple along the line, not the larger axis.
+  rs.lineRectangular = lineSmooth;
   rs.trianglePipeline = rs.drawStages && (rs.unfilled || rs.polyStipple || ctx.polygon.anyOffset() || rs.drawTwoSide);
 
   rs.fog = ds.fogSource != FogSource::None;

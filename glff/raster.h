@@ -34,7 +34,7 @@ struct RasterState {
   // (st_atom_rasterizer.c); `unfilled` when either is not GL_FILL.
   GLenum modeFront = GL_FILL, modeBack = GL_FILL;
   bool unfilled = false;
-  // llvmpipe's need_pipeline (lp_state_rasterizer.c): with an unfilled mode or polygon stipple the
+  // llvmpipe's need_pipeline (lp_state_rasterizer.c): with an unfilled mode, polygon or line stipple the
   // draw module does two-sided colour, polygon offset and the stages after them, not llvmpipe's
   // setup. trianglePipeline: triangles then all go through the draw pipeline (draw_need_pipeline).
   bool drawStages = false;
@@ -47,6 +47,12 @@ struct RasterState {
   uint32_t stippleRows[32] = {};
   // The pstipple stage's shader is bound, so lines and points are stippled too (see Assembler).
   bool stippleLinesAndPoints = false;
+  // Line stipple, done by the draw module's stipple stage on every line and unfilled edge
+  // (Assembler::stippleLine): st's line_stipple_enable, the factor in [1, 256], the pattern.
+  bool lineStipple = false;
+  unsigned lineStippleFactor = 1;
+  uint16_t lineStipplePattern = 0xffff;
+  bool lineRectangular = false;
   bool stippleKeeps(int px, int py) const { return (stippleRows[py & 31] << (px & 31)) & 0x80000000u; }
   // Fog in the fragment program (fragment_shader.h).
   bool fog = false;

@@ -120,6 +120,14 @@ struct Polygon {
   bool stipple = false;  // GL_POLYGON_STIPPLE (Mesa keeps it in the polygon group)
 };
 
+// glLineStipple and GL_LINE_STIPPLE (GL 1.5 section 3.4.2, table 6.11): the factor is kept clamped
+// to [1, 256] (main/lines.c).
+struct LineStipple {
+  bool enabled = false;
+  GLint factor = 1;
+  GLushort pattern = 0xffff;
+};
+
 // glPolygonStipple's pattern: 32 rows from the bottom of the window, bit 31 the leftmost pixel
 // (Mesa's ctx->PolygonStipple, all ones at first).
 using StipplePattern = std::array<uint32_t, 32>;

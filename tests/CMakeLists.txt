@@ -16,6 +16,7 @@ glff_unit_test(api_test)
 glff_unit_test(display_list_test)
 glff_unit_test(arrays_test)
 glff_unit_test(robustness_test)
+glff_unit_test(line_stipple_test)
 
 # A short mutation-fuzz run of the API call stream (fuzz/fuzz_api.cpp through fuzz/fuzz_driver.cpp;
 # the same file is a libFuzzer target in the clang build of `./run fuzz`).
