@@ -47,7 +47,7 @@ constexpr ListKind listKind(std::string_view n) {
       "Lightfv", "Lightiv", "LightModelfv", "LightModeliv", "LoadMatrixf", "LoadMatrixd", "MultMatrixf",
       "MultMatrixd", "LoadTransposeMatrixf", "LoadTransposeMatrixd", "MultTransposeMatrixf",
       "MultTransposeMatrixd", "Fogfv", "Fogiv", "PolygonStipple", "FogCoordf", "FogCoordfv", "FogCoordd",
-      "FogCoorddv"};
+      "FogCoorddv", "ShadeModel"};
   for (std::string_view v : kVertex)
     if (n == v) return ListKind::SelfCompiled;
   return ListKind::Command;

@@ -552,6 +552,7 @@ void Context::exec_GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
 
 void Context::exec_ShadeModel(GLenum mode) {
   ContextImpl& c = *impl_;
+  if (listRecording(c) && !listShadeModel(c, mode)) return;
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!oneOf(mode, {GL_FLAT, GL_SMOOTH})) return c.setError(GL_INVALID_ENUM);
   setState(c, GL_LIGHTING_BIT, c.lighting.shadeModel, mode);

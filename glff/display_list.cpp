@@ -457,7 +457,13 @@ bool listMaterial(ContextImpl& c, GLenum face, GLenum pname, const float* params
     }
     return false;  // runs with its node
   }
-  // save_Materialfv: a value equal to the one compiled last for every attribute it sets is dropped.
+  // save_Materialfv runs the call before it compiles the open node, so under
+  // GL_COMPILE_AND_EXECUTE the node's vertices are lit with the new material.
+  if (L.executeToo()) {
+    ListInternalScope now(L);
+    c.owner->Materialfv(face, pname, params);
+  }
+  // A value equal to the one compiled last for every attribute it sets is dropped.
   unsigned bits = 0;
   for (int attr : {first, second}) {
     if (attr < 0) continue;
@@ -481,7 +487,25 @@ bool listMaterial(ContextImpl& c, GLenum face, GLenum pname, const float* params
     std::copy(params, params + args, a.begin());
     ListCompiler::record(c, [=](Context& x) { x.Materialfv(face, pname, a.data()); });
   }
-  return L.executeToo();
+  return false;
+}
+
+bool listShadeModel(ContextImpl& c, GLenum mode) {
+  ListState& L = c.lists;
+  if (listInsideBeginEnd(c)) {
+    compileError(c, GL_INVALID_OPERATION);  // ASSERT_OUTSIDE_SAVE_BEGIN_END
+    return false;
+  }
+  // As save_Materialfv: run first, so the open node is drawn in the new mode. A mode equal to the
+  // one compiled last is not compiled, and ends no node (the next primitive may join it).
+  if (L.executeToo()) {
+    ListInternalScope now(L);
+    c.owner->ShadeModel(mode);
+  }
+  if (L.shadeModel == mode) return false;
+  L.shadeModel = mode;
+  ListCompiler::record(c, [mode](Context& x) { x.ShadeModel(mode); });
+  return false;
 }
 
 bool ListNames::contains(GLuint n) const {
@@ -543,6 +567,7 @@ namespace {
 void forgetCompiledState(ListState& L) {
   // invalidate_saved_current_state: after glCallList the compiler knows nothing of the state.
   std::fill(std::begin(L.materialSize), std::end(L.materialSize), 0);
+  L.shadeModel = 0;
   L.known = 0;
 }
 

@@ -109,6 +109,8 @@ struct ListState {
   // (save_Materialfv); glCallList forgets what was compiled (invalidate_saved_current_state).
   float material[12][4] = {};
   int materialSize[12] = {};
+  // The same for glShadeModel (ListState.Current.ShadeModel; 0: not known).
+  GLenum shadeModel = 0;
   bool useLoopback = false;
 
   bool compiling() const { return name != 0; }
@@ -131,6 +133,9 @@ void listSeen(ContextImpl& c, unsigned bit, const float* v);
 void listVertex(ContextImpl& c, const float pos[4]);
 // glMaterial while compiling: per-vertex material inside glBegin/glEnd, else a command.
 bool listMaterial(ContextImpl& c, GLenum face, GLenum pname, const float* params);
+// glShadeModel while compiling (save_ShadeModel). Both run first under GL_COMPILE_AND_EXECUTE,
+// before the open vertex node is compiled and run, and both return false: the call is done.
+bool listShadeModel(ContextImpl& c, GLenum mode);
 // The compile-time error of a call (_mesa_compile_error): stored in the list, raised when it runs
 // (and now as well under GL_COMPILE_AND_EXECUTE).
 void listCompileError(ContextImpl& c, GLenum error);
