@@ -968,6 +968,21 @@ int main(int argc, char** argv) {
         gl.Enable(GL_POLYGON_OFFSET_FILL);
         gl.PopAttrib();
         all("after enable pop");
+        // Compiled, glFogi and glFogiv convert as save_Fogiv does (integer colours; no distance mode).
+        const GLuint list = gl.GenLists(1);
+        const GLint radial[1] = {GL_EYE_RADIAL_NV};
+        for (GLenum mode : {GL_COMPILE, GL_COMPILE_AND_EXECUTE}) {
+          gl.NewList(list, mode);
+          gl.Fogi(GL_FOG_COLOR, 3);
+          gl.Fogiv(GL_FOG_DISTANCE_MODE_NV, radial);
+          gl.Fogi(GL_FOG_DISTANCE_MODE_NV, GL_EYE_PLANE_ABSOLUTE_NV);
+          gl.Fogi(GL_FOG_START, 7);
+          gl.EndList();
+          all(mode == GL_COMPILE ? "fog compiled" : "fog compiled and run");
+          gl.Fogf(GL_FOG_COLOR, 0.5f);
+          gl.CallList(list);
+          all("fog list called");
+        }
       });
     // glLineStipple: the factor clamps, any pattern, the enable, the queries, begin/end, and the
     // line group and enable group of the attribute stack (with GL_LINE_SMOOTH, which they restore).

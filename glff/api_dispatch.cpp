@@ -46,7 +46,7 @@ constexpr ListKind listKind(std::string_view n) {
       "DrawArrays", "DrawElements", "DrawRangeElements", "CallList", "CallLists",
       "Lightfv", "Lightiv", "LightModelfv", "LightModeliv", "LoadMatrixf", "LoadMatrixd", "MultMatrixf",
       "MultMatrixd", "LoadTransposeMatrixf", "LoadTransposeMatrixd", "MultTransposeMatrixf",
-      "MultTransposeMatrixd", "Fogfv", "Fogiv", "PolygonStipple", "FogCoordf", "FogCoordfv", "FogCoordd",
+      "MultTransposeMatrixd", "Fogi", "Fogfv", "Fogiv", "PolygonStipple", "FogCoordf", "FogCoordfv", "FogCoordd",
       "FogCoorddv", "ShadeModel"};
   for (std::string_view v : kVertex)
     if (n == v) return ListKind::SelfCompiled;

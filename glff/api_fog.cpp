@@ -77,22 +77,27 @@ void Context::exec_Fogf(GLenum pname, GLfloat param) {
 }
 
 void Context::exec_Fogi(GLenum pname, GLint param) {
+  // Compiled, save_Fogi goes through save_Fogiv, so a colour converts as integer components; run
+  // at once, _mesa_Fogi passes the value on as a float.
+  if (listRecording(*impl_)) {
+    const GLint a[4] = {param, 0, 0, 0};
+    return Fogiv(pname, a);
+  }
   const GLfloat p[4] = {static_cast<GLfloat>(param), 0, 0, 0};
   Fogfv(pname, p);
 }
 
-void Context::exec_Fogiv(GLenum pname, const GLint* params) {
-  if (params) {
-    std::array<GLint, 4> a{};
-    std::copy(params, params + fogParamCount(pname), a.begin());
-    if (!listCompileState(*impl_, [=](Context& x) { x.Fogiv(pname, a.data()); })) return;
-  }
-  GLFF_OUTSIDE_BEGIN_END(*impl_);
-  if (!params) return;
-  GLfloat p[4] = {0, 0, 0, 0};
+namespace {
+
+// glFogiv's values as the float form takes them (_mesa_Fogiv). save_Fogiv, which compiles them,
+// does not know GL_FOG_DISTANCE_MODE_NV and passes zeros, an error when the list runs.
+void fogivToFloats(GLenum pname, const GLint* params, bool compiling, GLfloat p[4]) {
   switch (pname) {
+    case GL_FOG_DISTANCE_MODE_NV:
+      if (compiling) break;
+      [[fallthrough]];
     case GL_FOG_MODE: case GL_FOG_DENSITY: case GL_FOG_START: case GL_FOG_END: case GL_FOG_INDEX:
-    case GL_FOG_COORDINATE_SOURCE: case GL_FOG_DISTANCE_MODE_NV:
+    case GL_FOG_COORDINATE_SOURCE:
       p[0] = static_cast<GLfloat>(params[0]);
       break;
     case GL_FOG_COLOR:
@@ -101,7 +106,21 @@ void Context::exec_Fogiv(GLenum pname, const GLint* params) {
     default:
       break;  // the error comes from the float form
   }
-  fogfv(*impl_, pname, p);
+}
+
+}  // namespace
+
+void Context::exec_Fogiv(GLenum pname, const GLint* params) {
+  ContextImpl& c = *impl_;
+  GLfloat p[4] = {0, 0, 0, 0};
+  if (params && listRecording(c)) {
+    fogivToFloats(pname, params, true, p);
+    return Fogfv(pname, p);  // compiled as glFogfv (and run so under GL_COMPILE_AND_EXECUTE)
+  }
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (!params) return;
+  fogivToFloats(pname, params, false, p);
+  fogfv(c, pname, p);
 }
 
 }  // namespace glff

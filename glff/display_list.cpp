@@ -637,8 +637,7 @@ void Context::exec_CallList(GLuint list) {
   }
   c.flushVertices();  // FLUSH_CURRENT
   if (list == 0) return c.setError(GL_INVALID_VALUE);
-  // The first call counts as a level too: a list calling itself runs 64 times in all (measured).
-  ListCompiler::nested(*this, [&] { ListCompiler::execute(*this, list); });
+  ListCompiler::execute(*this, list);  // level 1 (callDepth starts there): a list calling itself runs 64 times
 }
 
 namespace {

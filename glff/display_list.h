@@ -86,7 +86,9 @@ struct ListState {
   ListNames names;
   GLuint base = 0;  // glListBase
   GLuint maxKey = 0;  // the largest name ever stored (_mesa_HashTable MaxKey: glGenLists starts above it)
-  int callDepth = 0;
+  // ctx->ListState.CallDepth: 1 at the top level (glCallList and glCallLists add no level), one
+  // more per compiled glCallList(s) being run, which runs only below MAX_LIST_NESTING.
+  int callDepth = 1;
 
   // The list being compiled: name 0 means none.
   GLuint name = 0;
