@@ -169,6 +169,7 @@ void Context::exec_Begin(GLenum mode) {
   // _mesa_Begin: a format of attributes without a position (all set outside glBegin/glEnd) starts
   // again, so those attributes are constants to the draw.
   if (c.perVertexAttribs != 0 && !c.formatHasPosition) {
+    c.copyFormatMaterialsToState();  // vbo_exec_FlushVertices_internal: copy_to_current first
     c.perVertexAttribs = 0;
     c.storedVertices = false;
   }

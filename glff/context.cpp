@@ -50,7 +50,8 @@ void ContextImpl::flushVertices() {
   const bool stored = storedVertices || !batch.prims.empty();
   drawPending();
   if (!stored) return;  // FLUSH_VERTICES acts only when vertices were stored
-  // vbo_exec_FlushVertices_internal(FLUSH_STORED_VERTICES): vbo_reset_all_attr.
+  // vbo_exec_FlushVertices_internal(FLUSH_STORED_VERTICES): copy_to_current, vbo_reset_all_attr.
+  copyFormatMaterialsToState();
   perVertexAttribs = 0;
   formatHasPosition = false;
   storedVertices = false;
@@ -74,6 +75,22 @@ void ContextImpl::addMaterialToFormat(int attr) {
   std::copy(v, v + 4, execMaterial[attr]);
   // The vertices already pending carried the state's value.
   for (int ch = 0; ch < 4; ++ch) batch.mat[attr][ch].assign(batch.size(), v[ch]);
+}
+
+void ContextImpl::copyFormatMaterialsToState() {
+  if (!(perVertexAttribs & kAttribMaterials)) return;
+  for (int attr = 0; attr < kMaterialAttribs; ++attr) {
+    if (!(perVertexAttribs & (kAttribMaterial0 << attr))) continue;
+    Material& m = lighting.material[attr & 1];
+    const float* v = execMaterial[attr];
+    switch (attr / 2) {
+      case 0: std::copy(v, v + 4, m.ambient.begin()); break;
+      case 1: std::copy(v, v + 4, m.diffuse.begin()); break;
+      case 2: std::copy(v, v + 4, m.specular.begin()); break;
+      case 3: std::copy(v, v + 4, m.emission.begin()); break;
+      default: m.shininess = v[0];
+    }
+  }
 }
 
 void ContextImpl::updateColorMaterial() {

@@ -104,6 +104,9 @@ struct ContextImpl {
   // A material attribute joins the vertex format: the vertices already in the batch get the
   // value it had (vbo_exec_wrap_upgrade_vertex).
   void addMaterialToFormat(int attr);
+  // vbo_exec_copy_to_current for the materials in the vertex format: their vertex values become the
+  // light state again, over what colour material wrote there since (before the format is reset).
+  void copyFormatMaterialsToState();
 
   // --- Framebuffer ---
   Framebuffer fb;
