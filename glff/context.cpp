@@ -91,6 +91,10 @@ void ContextImpl::copyFormatMaterialsToState() {
       default: m.shininess = v[0];
     }
   }
+  // Then, when the colour in the format changed, colour material takes it again (the end of
+  // vbo_exec_copy_to_current). glff updates the colour at glColor time, so it takes a colour in the
+  // format as changed; Mesa would not for a glColor repeating the colour it last copied.
+  if ((perVertexAttribs & kAttribColor) && lighting.colorMaterialEnabled) updateColorMaterial();
 }
 
 void ContextImpl::updateColorMaterial() {
