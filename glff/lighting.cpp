@@ -47,8 +47,10 @@ inline float max0(float x) { return x > 0.0f ? x : 0.0f; }
 template <bool Fma>
 inline float litSpecular(float nL, float nH, float shininess) {
   if (0.0f >= nL) return 0.0f;
-  float s = shininess;
-  s = s < -128.0f ? -128.0f : (s > 128.0f ? 128.0f : s);
+  // prog_to_nir's LIT clamps the exponent as fmax(fmin(w, 128), -128); llvmpipe's min and max are
+  // x86's minps/maxps, which give the second operand when the first is NaN: a NaN shininess is 128.
+  float s = shininess < 128.0f ? shininess : 128.0f;
+  s = s > -128.0f ? s : -128.0f;
   return mesa::powT<Fma>(max0(nH), s);
 }
 

@@ -138,8 +138,9 @@ template <bool Fma>
 inline float exp2ApproxT(float x) {
   // lp_build_exp2: clamp to [-126.99999, 128] (2^128 is +inf: an overflowing pow stays infinite),
   // split into integer and fractional parts, 2^ip from exponent bits. The clamp keeps a NaN
-  // (GALLIVM_NAN_RETURN_NAN_FIRST_NONNAN) and the polynomial of a NaN fraction is NaN: a NaN
-  // shininess or spot exponent makes the colour NaN, which the vertex clamp turns into 1.
+  // (GALLIVM_NAN_RETURN_NAN_FIRST_NONNAN) and the polynomial of a NaN fraction is NaN: a NaN spot
+  // exponent makes the colour NaN, which the vertex clamp turns into 1. (A NaN shininess never
+  // gets here: LIT clamps it to 128 first, lighting.cpp litSpecular.)
   if (x != x) return x;
   if (x > 128.0f) x = 128.0f;
   if (x < -126.99999f) x = -126.99999f;

@@ -137,9 +137,11 @@ TEST(Robustness, NaNClampsToTheLowBoundLikeMesa) {
   EXPECT_EQ(v[3], 0.5f);
 }
 
-// llvmpipe's exp2 keeps a NaN exponent, so a NaN shininess (which Mesa accepts: it only rejects
-// values outside [0, 128]) makes the specular term NaN and the clamped colour 1. glff's exp2 turned
-// NaN into 2^-127.
+// A NaN shininess, which Mesa accepts (it only rejects values outside [0, 128]), is clamped by LIT's
+// fmax(fmin(w, 128), -128) with x86's min and max, which give the second operand for a NaN: the
+// exponent is 128. Facing the light, (n.h)^128 = 1 and the colour saturates (glff's exp2 once
+// turned NaN into 2^-127); at n.h = 0.8 the term is 0.8^128, nothing. glff once let the NaN through,
+// which a zero specular product turned white as well (API differential test seed 30899).
 TEST(Robustness, NaNShininessSaturatesLikeLlvmpipe) {
   Fb f(ColorStorage::Float);
   const GLfloat white[4] = {1, 1, 1, 1};
@@ -153,6 +155,27 @@ TEST(Robustness, NaNShininessSaturatesLikeLlvmpipe) {
   const size_t centre = (4 * 8 + 4) * 4;
   EXPECT_EQ(px[centre], 1.0f);
   EXPECT_EQ(px[centre + 1], 1.0f);
+}
+
+TEST(Robustness, NaNShininessIsExponent128) {
+  Fb f(ColorStorage::Float);
+  const GLfloat white[4] = {1, 1, 1, 1};
+  f.gl.Enable(GL_LIGHTING);
+  f.gl.Enable(GL_LIGHT0);
+  f.gl.Materialfv(GL_FRONT, GL_SPECULAR, white);
+  f.gl.Materialf(GL_FRONT, GL_SHININESS, kNaN);
+  f.gl.Normal3f(0.6f, 0.0f, 0.8f);  // n.l = n.h = 0.8 for light 0 along +z, infinite viewer
+  f.gl.Begin(GL_TRIANGLES);
+  f.gl.Vertex3f(-1, -1, 0);
+  f.gl.Vertex3f(3, -1, 0);
+  f.gl.Vertex3f(-1, 3, 0);
+  f.gl.End();
+  const auto px = f.rgbaF();
+  const size_t centre = (4 * 8 + 4) * 4;
+  // GL 1.5 section 2.14.1: scene ambient 0.2 * 0.2 + diffuse 0.8 * 0.8 + 0.8^128 (about 4e-13).
+  const double expected = 0.2 * 0.2 + 0.8 * 0.8 + std::pow(0.8, 128.0);
+  EXPECT_NEAR(px[centre], expected, 1e-5);
+  EXPECT_NEAR(px[centre + 2], expected, 1e-5);
 }
 
 // lp_build_alpha_test compares unorm8 bytes on RGBA8 buffers and the unclamped reference on float
