@@ -89,6 +89,12 @@ struct Rec {
     }
     log.add(s);
   }
+  // The error after `what`, then every glGet form of each pname.
+  template <size_t N>
+  void state(const char* what, const GLenum (&pnames)[N]) {
+    err(what);
+    for (GLenum e : pnames) get(e);
+  }
   void bytes(const char* what, const void* p, size_t n) {
     std::string s = std::string(what) + ":";
     const uint8_t* b = static_cast<const uint8_t*>(p);
@@ -886,10 +892,7 @@ int main(int argc, char** argv) {
                                  GL_POLYGON_OFFSET_POINT};
     for (const Setup& st : {s8, sf})
       R.run("fog, offset and hint state", st, [&](auto& gl, auto& r) {
-        auto all = [&](const char* what) {
-          r.err(what);
-          for (GLenum e : fogQueries) r.get(e);
-        };
+        auto all = [&](const char* what) { r.state(what, fogQueries); };
         all("defaults");
         gl.Fogf(GL_FOG_MODE, static_cast<GLfloat>(GL_LINEAR));
         all("Fogf mode");
@@ -990,10 +993,7 @@ int main(int argc, char** argv) {
                                   GL_LINE_SMOOTH};
     for (const Setup& st : {s8, sf})
       R.run("line stipple state", st, [&](auto& gl, auto& r) {
-        auto all = [&](const char* what) {
-          r.err(what);
-          for (GLenum e : lineQueries) r.get(e);
-        };
+        auto all = [&](const char* what) { r.state(what, lineQueries); };
         all("defaults");
         gl.LineStipple(3, 0x1234);
         all("LineStipple");

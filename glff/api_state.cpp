@@ -292,13 +292,7 @@ void materialfv(ContextImpl& c, GLenum face, GLenum pname, const GLfloat* params
         c.addMaterialToFormat(attr);
       }
       std::copy(value, value + 4, c.execMaterial[attr]);
-      switch (prop) {
-        case 0: std::copy(value, value + 4, m.ambient.begin()); break;
-        case 1: std::copy(value, value + 4, m.diffuse.begin()); break;
-        case 2: std::copy(value, value + 4, m.specular.begin()); break;
-        case 3: std::copy(value, value + 4, m.emission.begin()); break;
-        default: m.shininess = value[0];
-      }
+      m.setProperty(prop, value);
     }
   }
 }
@@ -552,7 +546,7 @@ void Context::exec_GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
 
 void Context::exec_ShadeModel(GLenum mode) {
   ContextImpl& c = *impl_;
-  if (listRecording(c) && !listShadeModel(c, mode)) return;
+  if (listRecording(c)) return listShadeModel(c, mode);
   GLFF_OUTSIDE_BEGIN_END(c);
   if (!oneOf(mode, {GL_FLAT, GL_SMOOTH})) return c.setError(GL_INVALID_ENUM);
   setState(c, GL_LIGHTING_BIT, c.lighting.shadeModel, mode);
@@ -718,12 +712,10 @@ void Context::exec_LineStipple(GLint factor, GLushort pattern) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
   // No error for any factor: it is clamped to [1, 256], and an unchanged value marks no group.
-  factor = std::clamp(factor, 1, 256);
-  if (c.lineStipple.factor == factor && c.lineStipple.pattern == pattern) return;
-  c.flushVertices();
-  c.changed(GL_LINE_BIT);
-  c.lineStipple.factor = factor;
-  c.lineStipple.pattern = pattern;
+  glff::LineStipple next = c.lineStipple;  // (Context::LineStipple hides the struct)
+  next.factor = std::clamp(factor, 1, 256);
+  next.pattern = pattern;
+  setState(c, GL_LINE_BIT, c.lineStipple, next);
 }
 
 void Context::exec_Hint(GLenum target, GLenum mode) {

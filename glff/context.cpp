@@ -62,17 +62,8 @@ void ContextImpl::addMaterialToFormat(int attr) {
   if (perVertexAttribs & bit) return;
   perVertexAttribs |= bit;
   // The value until now: the material state (attribute 2 * property + face).
-  const Material& m = lighting.material[attr & 1];
-  const float* v = nullptr;
-  switch (attr / 2) {
-    case 0: v = m.ambient.data(); break;
-    case 1: v = m.diffuse.data(); break;
-    case 2: v = m.specular.data(); break;
-    case 3: v = m.emission.data(); break;
-  }
-  const float shin[4] = {m.shininess, 0, 0, 1};
-  if (!v) v = shin;
-  std::copy(v, v + 4, execMaterial[attr]);
+  const Vec4 v = lighting.material[attr & 1].property(attr / 2);
+  std::copy(v.begin(), v.end(), execMaterial[attr]);
   // The vertices already pending carried the state's value.
   for (int ch = 0; ch < 4; ++ch) batch.mat[attr][ch].assign(batch.size(), v[ch]);
 }
@@ -80,16 +71,7 @@ void ContextImpl::addMaterialToFormat(int attr) {
 void ContextImpl::copyFormatMaterialsToState() {
   if (!(perVertexAttribs & kAttribMaterials)) return;
   for (int attr = 0; attr < kMaterialAttribs; ++attr) {
-    if (!(perVertexAttribs & (kAttribMaterial0 << attr))) continue;
-    Material& m = lighting.material[attr & 1];
-    const float* v = execMaterial[attr];
-    switch (attr / 2) {
-      case 0: std::copy(v, v + 4, m.ambient.begin()); break;
-      case 1: std::copy(v, v + 4, m.diffuse.begin()); break;
-      case 2: std::copy(v, v + 4, m.specular.begin()); break;
-      case 3: std::copy(v, v + 4, m.emission.begin()); break;
-      default: m.shininess = v[0];
-    }
+    if (perVertexAttribs & (kAttribMaterial0 << attr)) lighting.material[attr & 1].setProperty(attr / 2, execMaterial[attr]);
   }
   // Then, when the colour in the format changed, colour material takes it again (the end of
   // vbo_exec_copy_to_current). glff updates the colour at glColor time, so it takes a colour in the

@@ -490,22 +490,18 @@ bool listMaterial(ContextImpl& c, GLenum face, GLenum pname, const float* params
   return false;
 }
 
-bool listShadeModel(ContextImpl& c, GLenum mode) {
+void listShadeModel(ContextImpl& c, GLenum mode) {
   ListState& L = c.lists;
-  if (listInsideBeginEnd(c)) {
-    compileError(c, GL_INVALID_OPERATION);  // ASSERT_OUTSIDE_SAVE_BEGIN_END
-    return false;
-  }
+  if (listInsideBeginEnd(c)) return compileError(c, GL_INVALID_OPERATION);  // ASSERT_OUTSIDE_SAVE_BEGIN_END
   // As save_Materialfv: run first, so the open node is drawn in the new mode. A mode equal to the
   // one compiled last is not compiled, and ends no node (the next primitive may join it).
   if (L.executeToo()) {
     ListInternalScope now(L);
     c.owner->ShadeModel(mode);
   }
-  if (L.shadeModel == mode) return false;
+  if (L.shadeModel == mode) return;
   L.shadeModel = mode;
   ListCompiler::record(c, [mode](Context& x) { x.ShadeModel(mode); });
-  return false;
 }
 
 bool ListNames::contains(GLuint n) const {

@@ -133,11 +133,13 @@ void listAttrib(ContextImpl& c, unsigned bit, const float* v);
 // An attribute set by a command of the list: the compiler now knows its value (save_Attr*).
 void listSeen(ContextImpl& c, unsigned bit, const float* v);
 void listVertex(ContextImpl& c, const float pos[4]);
-// glMaterial while compiling: per-vertex material inside glBegin/glEnd, else a command.
+// glMaterial while compiling: per-vertex material inside glBegin/glEnd, else a command. Returns
+// whether the call goes on to run now (only after a compile-time error under
+// GL_COMPILE_AND_EXECUTE: outside glBegin/glEnd it has run already, before the open node).
 bool listMaterial(ContextImpl& c, GLenum face, GLenum pname, const float* params);
-// glShadeModel while compiling (save_ShadeModel). Both run first under GL_COMPILE_AND_EXECUTE,
-// before the open vertex node is compiled and run, and both return false: the call is done.
-bool listShadeModel(ContextImpl& c, GLenum mode);
+// glShadeModel while compiling (save_ShadeModel): under GL_COMPILE_AND_EXECUTE it runs first, as
+// glMaterial does, before the open vertex node is compiled and run.
+void listShadeModel(ContextImpl& c, GLenum mode);
 // The compile-time error of a call (_mesa_compile_error): stored in the list, raised when it runs
 // (and now as well under GL_COMPILE_AND_EXECUTE).
 void listCompileError(ContextImpl& c, GLenum error);

@@ -255,7 +255,7 @@ class Assembler {
         }
         break;
       case GL_POINTS:
-        for (uint32_t i = 0; i < n; ++i) point(index(b, i));
+        for (uint32_t i = 0; i < n; ++i) point(index(b, i), pipeline);
         break;
       // Line stipple sends every line through the draw pipeline. Each separate line resets the
       // stipple counter, a strip or loop only at its first line (not in a continuing piece).
@@ -445,8 +445,9 @@ class Assembler {
     out.fog = mix(a.fog, b.fog);
   }
 
-  void point(uint32_t i) const {
+  void point(uint32_t i, bool pipeline) {
     if (out_.mask[i] != 0) return;  // clip_point drops any point whose own vertex is outside
+    if (pipeline) resetStipple();   // stipple_reset_point: the unfilled edges of a later draw see it
     ClipVertex v;
     vertex(i, v);
     rasterPoint(rs_, v);

@@ -4,6 +4,7 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <string>
@@ -53,6 +54,24 @@ struct Material {
   Vec4 specular{0, 0, 0, 1};
   Vec4 emission{0, 0, 0, 1};
   float shininess = 0;
+
+  // Property p in the order of the per-vertex material attributes (0 ambient, 1 diffuse,
+  // 2 specular, 3 emission, 4 shininess), as the four floats of its attribute: the shininess is
+  // (s, 0, 0, 1), and setting it takes v[0].
+  Vec4 property(int p) const {
+    switch (p) {
+      case 0: return ambient;
+      case 1: return diffuse;
+      case 2: return specular;
+      case 3: return emission;
+      default: return Vec4{shininess, 0, 0, 1};
+    }
+  }
+  void setProperty(int p, const float* v) {
+    Vec4* dst = p == 0 ? &ambient : p == 1 ? &diffuse : p == 2 ? &specular : p == 3 ? &emission : nullptr;
+    if (dst) std::copy(v, v + 4, dst->begin());
+    else shininess = v[0];
+  }
 };
 
 struct LightModel {
@@ -126,6 +145,7 @@ struct LineStipple {
   bool enabled = false;
   GLint factor = 1;
   GLushort pattern = 0xffff;
+  bool operator==(const LineStipple&) const = default;
 };
 
 // glPolygonStipple's pattern: 32 rows from the bottom of the window, bit 31 the leftmost pixel

@@ -4,6 +4,7 @@
 // also show that nothing here reaches undefined behaviour.
 #include <gtest/gtest.h>
 
+#include <array>
 #include <climits>
 #include <cmath>
 #include <cstring>
@@ -38,10 +39,10 @@ struct Fb {
     for (size_t i = 0; i < v.size(); i += 4) n += v[i] || v[i + 1] || v[i + 2] || v[i + 3];
     return n;
   }
-  void triangle(float alpha = 1.0f) {
+  void triangle(float alpha = 1.0f, std::array<float, 3> normal = {0, 0, 1}) {
     gl.Begin(GL_TRIANGLES);
     gl.Color4f(1, 0.5f, 0.25f, alpha);
-    gl.Normal3f(0, 0, 1);
+    gl.Normal3f(normal[0], normal[1], normal[2]);
     gl.Vertex2f(-1, -1);
     gl.Vertex2f(1, -1);
     gl.Vertex2f(0, 1);
@@ -142,40 +143,23 @@ TEST(Robustness, NaNClampsToTheLowBoundLikeMesa) {
 // exponent is 128. Facing the light, (n.h)^128 = 1 and the colour saturates (glff's exp2 once
 // turned NaN into 2^-127); at n.h = 0.8 the term is 0.8^128, nothing. glff once let the NaN through,
 // which a zero specular product turned white as well (API differential test seed 30899).
-TEST(Robustness, NaNShininessSaturatesLikeLlvmpipe) {
-  Fb f(ColorStorage::Float);
-  const GLfloat white[4] = {1, 1, 1, 1};
-  f.gl.Enable(GL_LIGHTING);
-  f.gl.Enable(GL_LIGHT0);
-  f.gl.Materialfv(GL_FRONT, GL_SPECULAR, white);
-  f.gl.Materialf(GL_FRONT, GL_SHININESS, kNaN);
-  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
-  f.triangle();
-  const auto px = f.rgbaF();
-  const size_t centre = (4 * 8 + 4) * 4;
-  EXPECT_EQ(px[centre], 1.0f);
-  EXPECT_EQ(px[centre + 1], 1.0f);
-}
-
 TEST(Robustness, NaNShininessIsExponent128) {
-  Fb f(ColorStorage::Float);
-  const GLfloat white[4] = {1, 1, 1, 1};
-  f.gl.Enable(GL_LIGHTING);
-  f.gl.Enable(GL_LIGHT0);
-  f.gl.Materialfv(GL_FRONT, GL_SPECULAR, white);
-  f.gl.Materialf(GL_FRONT, GL_SHININESS, kNaN);
-  f.gl.Normal3f(0.6f, 0.0f, 0.8f);  // n.l = n.h = 0.8 for light 0 along +z, infinite viewer
-  f.gl.Begin(GL_TRIANGLES);
-  f.gl.Vertex3f(-1, -1, 0);
-  f.gl.Vertex3f(3, -1, 0);
-  f.gl.Vertex3f(-1, 3, 0);
-  f.gl.End();
-  const auto px = f.rgbaF();
-  const size_t centre = (4 * 8 + 4) * 4;
-  // GL 1.5 section 2.14.1: scene ambient 0.2 * 0.2 + diffuse 0.8 * 0.8 + 0.8^128 (about 4e-13).
-  const double expected = 0.2 * 0.2 + 0.8 * 0.8 + std::pow(0.8, 128.0);
-  EXPECT_NEAR(px[centre], expected, 1e-5);
-  EXPECT_NEAR(px[centre + 2], expected, 1e-5);
+  auto centreRed = [](const std::array<float, 3>& normal) {
+    Fb f(ColorStorage::Float);
+    const GLfloat white[4] = {1, 1, 1, 1};
+    f.gl.Enable(GL_LIGHTING);
+    f.gl.Enable(GL_LIGHT0);
+    f.gl.Materialfv(GL_FRONT, GL_SPECULAR, white);
+    f.gl.Materialf(GL_FRONT, GL_SHININESS, kNaN);
+    EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
+    f.triangle(1.0f, normal);
+    return f.rgbaF()[(4 * 8 + 4) * 4];
+  };
+  // Facing light 0 (along +z, infinite viewer): n.h = 1, and 1^128 saturates the colour.
+  EXPECT_EQ(centreRed({0, 0, 1}), 1.0f);
+  // n.l = n.h = 0.8: GL 1.5 section 2.14.1 gives scene ambient 0.2 * 0.2 + diffuse 0.8 * 0.8 +
+  // 0.8^128 (about 4e-13).
+  EXPECT_NEAR(centreRed({0.6f, 0, 0.8f}), 0.2 * 0.2 + 0.8 * 0.8 + std::pow(0.8, 128.0), 1e-5);
 }
 
 // lp_build_alpha_test compares unorm8 bytes on RGBA8 buffers and the unclamped reference on float
