@@ -34,7 +34,7 @@ set(GLFF_SOURCES
   glff/api_state.cpp glff/api_stipple.cpp glff/api_vertex.cpp glff/clip.cpp glff/context.cpp
   glff/framebuffer.cpp glff/lighting.cpp glff/matrix.cpp glff/mesa_rules.cpp
   glff/pipeline.cpp glff/raster.cpp glff/raster_points_lines.cpp glff/transform.cpp
-  glff/unimplemented.cpp glff/validate.cpp glff/api_dispatch.cpp glff/display_list.cpp)
+  glff/unimplemented.cpp glff/validate.cpp glff/api_dispatch.cpp glff/display_list.cpp glff/vbo_exec.cpp)
 add_library(glff_objects OBJECT ${GLFF_SOURCES})
 target_link_libraries(glff_objects PUBLIC glff_options)
 target_include_directories(glff_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/glff)

@@ -23,6 +23,11 @@ add_executable(arrays_osmesa_check arrays_osmesa_check.cpp)
 target_link_libraries(arrays_osmesa_check PRIVATE glff PkgConfig::OSMESA glff_options)
 add_test(NAME arrays_vs_osmesa COMMAND arrays_osmesa_check)
 
+# Mesa's vbo module (immediate mode, colour material, list materials, glPopAttrib, back products).
+add_executable(vbo_osmesa_check vbo_osmesa_check.cpp)
+target_link_libraries(vbo_osmesa_check PRIVATE glff PkgConfig::OSMESA glff_options)
+add_test(NAME vbo_vs_osmesa COMMAND vbo_osmesa_check)
+
 # The drop-in's OSMesa semantics against Mesa's, both loaded with dlopen in one process.
 add_executable(osmesa_api_test osmesa_api_test.cpp)
 target_include_directories(osmesa_api_test PRIVATE ${CMAKE_SOURCE_DIR}/include)

@@ -213,11 +213,15 @@ bool drawSource(ContextImpl& c, DrawSource& s) {
   return true;
 }
 
-// Opens an array draw; its enabled arrays are what varies per vertex.
-void beginArrayDraw(ContextImpl& c, GLenum mode, bool indexed, const DrawSource& s) {
-  beginDraw(c, mode, indexed);
-  c.perVertexAttribs = (s.color ? kAttribColor : 0u) | (s.normal ? kAttribNormal : 0u) |
-                       (s.secondary ? kAttribSecondary : 0u) | (s.edge ? kAttribEdge : 0u) | (s.fog ? kAttribFog : 0u);
+// An array draw goes to the pipeline as one primitive of its own, after FLUSH_FOR_DRAW has drawn and
+// emptied the immediate-mode buffer; its enabled arrays are what varies per vertex.
+void beginArrayDraw(ContextImpl& c, GLenum mode, bool indexed) {
+  c.batch.prims.push_back(Primitive{mode, c.batch.size(), 0, indexed});
+}
+
+void endArrayDraw(ContextImpl& c, const DrawSource& s) {
+  drawNow(c, (s.color ? kAttribColor : 0u) | (s.normal ? kAttribNormal : 0u) | (s.secondary ? kAttribSecondary : 0u) |
+                 (s.edge ? kAttribEdge : 0u) | (s.fog ? kAttribFog : 0u));
 }
 
 // `outside`: llvmpipe's vertex fetch returns zeros out of bounds (draw_llvm.c fetch_vector), which is
@@ -235,8 +239,28 @@ void emitVertex(ContextImpl& c, const DrawSource& s, int64_t i, bool outside = f
   }
   bool edge = c.current.edgeFlag;
   if (s.edge) edge = !outside && *(static_cast<const uint8_t*>(s.edge->pointer) + i * s.edge->effectiveStride()) != 0;
-  appendVertex(c, pos, s.normal ? nrm : c.current.normal.data(), s.color ? col : c.current.color.data(),
-               s.secondary ? sec : c.current.secondaryColor.data(), s.fog ? fog[0] : c.current.fogCoord, edge);
+  const Current& cur = c.current;
+  const float* n = s.normal ? nrm : cur.normal.data();
+  const float* k = s.color ? col : cur.color.data();
+  const float* k2 = s.secondary ? sec : cur.secondaryColor.data();
+  VertexBatch& b = c.batch;
+  b.x.push_back(pos[0]);
+  b.y.push_back(pos[1]);
+  b.z.push_back(pos[2]);
+  b.w.push_back(pos[3]);
+  b.nx.push_back(n[0]);
+  b.ny.push_back(n[1]);
+  b.nz.push_back(n[2]);
+  b.r.push_back(k[0]);
+  b.g.push_back(k[1]);
+  b.b.push_back(k[2]);
+  b.a.push_back(k[3]);
+  b.sr.push_back(k2[0]);
+  b.sg.push_back(k2[1]);
+  b.sb.push_back(k2[2]);
+  b.fog.push_back(s.fog ? fog[0] : cur.fogCoord);
+  b.edge.push_back(edge ? 1 : 0);
+  b.prims.back().count++;
 }
 
 // Mesa's valid_prim_mode for a compatibility context without geometry or tessellation shaders:
@@ -284,9 +308,9 @@ void drawIndexed(ContextImpl& c, GLenum mode, GLsizei count, GLenum type, const 
   }
   if (tooMany(count)) return;
   warnPrimitiveRestart(c);
-  beginArrayDraw(c, mode, true, s);
+  beginArrayDraw(c, mode, true);
   for (GLsizei k = 0; k < count; ++k) emitVertex(c, s, elementIndex(type, indices, k));
-  endDraw(c);
+  endArrayDraw(c, s);
 }
 
 GLenum indexTypeError(GLenum type) {
@@ -592,8 +616,11 @@ void Context::exec_ArrayElement(GLint i) {
   }
   float v[4];
   if (A[kNormalArray].enabled && fetchElement(A[kNormalArray], i, true, v)) Normal3f(v[0], v[1], v[2]);
-  if (A[kColorArray].enabled && fetchElement(A[kColorArray], i, true, v))
-    Color4f(v[0], v[1], v[2], A[kColorArray].size == 3 ? 1.0f : v[3]);
+  // Each with the array's size (the VertexAttrib{3,4}*vNV calls): the size joins the vertex format.
+  if (A[kColorArray].enabled && fetchElement(A[kColorArray], i, true, v)) {
+    if (A[kColorArray].size == 3) Color3f(v[0], v[1], v[2]);
+    else Color4f(v[0], v[1], v[2], v[3]);
+  }
   if (A[kSecondaryColorArray].enabled && fetchElement(A[kSecondaryColorArray], i, true, v))
     SecondaryColor3f(v[0], v[1], v[2]);
   if (A[kFogCoordArray].enabled && fetchElement(A[kFogCoordArray], i, false, v)) FogCoordf(v[0]);
@@ -604,8 +631,11 @@ void Context::exec_ArrayElement(GLint i) {
   for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kVertexArray})
     if (A[k].enabled && packedType(A[k].type)) warnUnimplemented("glArrayElement with packed 2_10_10_10 arrays (skipped)");
   if (A[kVertexArray].enabled && fetchElement(A[kVertexArray], i, false, v)) {
-    const int n = A[kVertexArray].size;
-    Vertex4f(v[0], v[1], n >= 3 ? v[2] : 0.0f, n >= 4 ? v[3] : 1.0f);
+    switch (A[kVertexArray].size) {
+      case 2: Vertex2f(v[0], v[1]); break;
+      case 3: Vertex3f(v[0], v[1], v[2]); break;
+      default: Vertex4f(v[0], v[1], v[2], v[3]);
+    }
   }
 }
 
@@ -615,7 +645,7 @@ void Context::exec_DrawArrays(GLenum mode, GLint first, GLsizei count) {
   ContextImpl& c = *impl_;
   if (listRecording(c)) return compileDraw(*this, mode, count, 0, [first](GLsizei k) { return first + k; });
   GLFF_OUTSIDE_BEGIN_END(c);
-  c.flushVertices();  // FLUSH_FOR_DRAW comes before validation
+  c.flushForDraw();  // before validation
   if (count < 0) {
     c.setError(GL_INVALID_VALUE);
     return;
@@ -631,9 +661,9 @@ void Context::exec_DrawArrays(GLenum mode, GLint first, GLsizei count) {
   // A negative first vertex: the vertices before element 0 read 0 from every enabled array
   // (out-of-bounds fetches), the others read normally (checked against OSMesa).
   warnPrimitiveRestart(c);
-  beginArrayDraw(c, mode, false, s);
+  beginArrayDraw(c, mode, false);
   for (int64_t i = first; i < int64_t(first) + count; ++i) emitVertex(c, s, i, i < 0);
-  endDraw(c);
+  endArrayDraw(c, s);
 }
 
 void Context::exec_DrawElements(GLenum mode, GLsizei count, GLenum type, const GLvoid* indices) {
@@ -645,7 +675,7 @@ void Context::exec_DrawElements(GLenum mode, GLsizei count, GLenum type, const G
                        [=](GLsizei k) { return static_cast<GLint>(elementIndex(type, indices, k)); });
   }
   GLFF_OUTSIDE_BEGIN_END(c);
-  c.flushVertices();
+  c.flushForDraw();
   if (count < 0) {
     c.setError(GL_INVALID_VALUE);
     return;
@@ -674,7 +704,7 @@ void Context::exec_DrawRangeElements(GLenum mode, GLuint start, GLuint end, GLsi
   }
   GLFF_OUTSIDE_BEGIN_END(c);
   if (end < start) {
-    c.flushVertices();
+    c.flushForDraw();
     c.setError(GL_INVALID_VALUE);
     return;
   }

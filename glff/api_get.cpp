@@ -256,6 +256,10 @@ bool lookup(Context& ctx, ContextImpl& c, GLenum pname, Value& out) {
     c.setError(GL_INVALID_OPERATION);
     return false;
   }
+  // The current values are read after vbo has copied its format to them (get.c extra_flush_current).
+  if (oneOf(pname, {GL_CURRENT_COLOR, GL_CURRENT_SECONDARY_COLOR, GL_CURRENT_NORMAL, GL_CURRENT_FOG_COORDINATE,
+                    GL_CURRENT_INDEX, GL_CURRENT_TEXTURE_COORDS, GL_EDGE_FLAG}))
+    c.flushCurrent();
   if (query(c, pname, out)) return true;
   const GLenum saved = c.error;
   c.error = GL_NO_ERROR;
@@ -360,19 +364,11 @@ void Context::exec_GetMaterialiv(GLenum face, GLenum pname, GLint* params) {
     c.setError(GL_INVALID_ENUM);
     return;
   }
-  if (pname == GL_COLOR_INDEXES) {  // colour-index mode does not exist: Mesa's stored 0, 1, 1
-    if (params) {
-      params[0] = 0;
-      params[1] = 1;
-      params[2] = 1;
-    }
-    return;
-  }
   GLfloat f[4];
   if (queryFailed(c, [&] { GetMaterialfv(face, pname, f); })) return;
   if (!params) return;
-  if (pname == GL_SHININESS) {
-    params[0] = lroundToInt(f[0]);
+  if (pname == GL_SHININESS || pname == GL_COLOR_INDEXES) {
+    for (int i = 0; i < (pname == GL_SHININESS ? 1 : 3); ++i) params[i] = lroundToInt(f[i]);
     return;
   }
   for (int i = 0; i < 4; ++i) params[i] = floatToIntN(f[i]);

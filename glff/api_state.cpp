@@ -104,26 +104,6 @@ GLbitfield capabilityGroup(GLenum cap) {
   }
 }
 
-void setCapability(ContextImpl& c, GLenum cap, bool on) {
-  GLFF_OUTSIDE_BEGIN_END(c);
-  // glEnable(GL_VERTEX_ARRAY) and the other client arrays, as Mesa accepts them in a compatibility context.
-  if (cap != GL_PRIMITIVE_RESTART_NV && setClientState(c, cap, on)) return;
-  bool* p = capability(c, cap);
-  if (!p) {
-    c.setError(GL_INVALID_ENUM);
-    return;
-  }
-  if (*p == on) return;
-  c.flushVertices();
-  c.changed(GL_ENABLE_BIT | capabilityGroup(cap));
-  *p = on;
-  auto it = storedOnlyCaps().find(cap);
-  if (on && it != storedOnlyCaps().end()) {
-    warnOnce(std::string("glEnable(") + it->second + ") is recorded but has no effect yet");
-  }
-  // Enabling colour material copies the current colour at once (_mesa_set_enable).
-  if (cap == GL_COLOR_MATERIAL && on) c.updateColorMaterial();
-}
 
 // glLight*v after the integer or scalar forms converted their arguments (_mesa_Lightfv, do_light).
 void lightfv(ContextImpl& c, GLenum light, GLenum pname, const GLfloat* params) {
@@ -246,8 +226,10 @@ void lightModelfv(ContextImpl& c, GLenum pname, const GLfloat* params) {
   }
 }
 
-// glMaterial (vbo_attrib_tmp.h Materialfv): allowed inside glBegin/glEnd; the attributes that
-// colour material tracks are not changed.
+// glMaterial (_mesa_Materialfv): each property it sets is an attribute of Mesa's vertex format
+// (MAT_ATTR), inside or outside glBegin/glEnd, in this order: the front face's, then the back's
+// (ambient before diffuse); the ones colour material tracks are left alone. The light state takes
+// them when vbo copies the format to the current state (vbo_exec.h).
 void materialfv(ContextImpl& c, GLenum face, GLenum pname, const GLfloat* params) {
   if (listRecording(c) && !listMaterial(c, face, pname, params)) return;
   if (face != GL_FRONT && face != GL_BACK && face != GL_FRONT_AND_BACK) {
@@ -255,6 +237,7 @@ void materialfv(ContextImpl& c, GLenum face, GLenum pname, const GLfloat* params
     return;
   }
   unsigned bits = 0;
+  int n = 4;
   switch (pname) {
     case GL_AMBIENT: bits = kMatAmbient; break;
     case GL_DIFFUSE: bits = kMatDiffuse; break;
@@ -266,34 +249,22 @@ void materialfv(ContextImpl& c, GLenum face, GLenum pname, const GLfloat* params
         c.setError(GL_INVALID_VALUE);
         return;
       }
+      bits = kMatShininess;
+      n = 1;
       break;
-    case GL_COLOR_INDEXES: return;  // colour-index mode does not exist in an RGBA context
+    case GL_COLOR_INDEXES:
+      bits = kMatShininess << 1;  // property 5
+      n = 3;
+      break;
     default:
       c.setError(GL_INVALID_ENUM);
       return;
   }
-  c.changed(GL_LIGHTING_BIT);  // Mesa marks it when vbo copies the material to the light state
-  if (!c.insideBeginEnd) c.materialPending = true;
-  // Each attribute it sets is a vertex attribute of Mesa's vertex format (MAT_ATTR), in this
-  // order: the front face's properties, then the back's (ambient before diffuse).
-  const float shininess[4] = {params[0], 0, 0, 1};
-  const float* value = pname == GL_SHININESS ? shininess : params;
-  if (pname == GL_SHININESS) bits = kMatShininess;
   const auto tracked = c.lighting.trackedMask();
   for (int f = 0; f < 2; ++f) {
     if ((f == 0 && face == GL_BACK) || (f == 1 && face == GL_FRONT)) continue;
-    const unsigned b = bits & ~tracked[f];
-    Material& m = c.lighting.material[f];
-    for (int prop = 0; prop < 5; ++prop) {
-      if (!(b & (1u << prop))) continue;
-      const int attr = 2 * prop + f;
-      if (!(c.perVertexAttribs & (kAttribMaterial0 << attr))) {
-        upgradeFormat(c);
-        c.addMaterialToFormat(attr);
-      }
-      std::copy(value, value + 4, c.execMaterial[attr]);
-      m.setProperty(prop, value);
-    }
+    for (int prop = 0; prop < 6; ++prop)
+      if (bits & ~tracked[f] & (1u << prop)) vboAttrib(c, kVboMat0 + 2 * prop + f, n, params);
   }
 }
 
@@ -323,6 +294,29 @@ void nullMaterialVector(ContextImpl& c, GLenum face, GLenum pname) {
 }
 
 }  // namespace
+
+void setCapability(ContextImpl& c, GLenum cap, bool on) {
+  GLFF_OUTSIDE_BEGIN_END(c);
+  // glEnable(GL_VERTEX_ARRAY) and the other client arrays, as Mesa accepts them in a compatibility context.
+  if (cap != GL_PRIMITIVE_RESTART_NV && setClientState(c, cap, on)) return;
+  bool* p = capability(c, cap);
+  if (!p) {
+    c.setError(GL_INVALID_ENUM);
+    return;
+  }
+  if (*p == on) return;
+  c.flushVertices();
+  c.changed(GL_ENABLE_BIT | capabilityGroup(cap));
+  // _mesa_set_enable: colour material takes the current colour, after vbo has copied its format
+  // to the current state (FLUSH_CURRENT).
+  if (cap == GL_COLOR_MATERIAL) c.flushCurrent();
+  *p = on;
+  auto it = storedOnlyCaps().find(cap);
+  if (on && it != storedOnlyCaps().end()) {
+    warnOnce(std::string("glEnable(") + it->second + ") is recorded but has no effect yet");
+  }
+  if (cap == GL_COLOR_MATERIAL && on) c.updateColorMaterial();
+}
 
 // --- Enables ---
 
@@ -486,13 +480,19 @@ void Context::exec_ColorMaterial(GLenum face, GLenum mode) {
     c.setError(GL_INVALID_ENUM);
     return;
   }
+  setColorMaterial(c, face, mode);
+}
+
+void setColorMaterial(ContextImpl& c, GLenum face, GLenum mode) {
   if (c.lighting.colorMaterialFace == face && c.lighting.colorMaterialMode == mode) return;
   c.flushVertices();
   c.changed(GL_LIGHTING_BIT);
-  c.materialPending = false;  // _mesa_ColorMaterial: FLUSH_CURRENT
   c.lighting.colorMaterialFace = face;
   c.lighting.colorMaterialMode = mode;
-  if (c.lighting.colorMaterialEnabled) c.updateColorMaterial();
+  if (c.lighting.colorMaterialEnabled) {
+    c.flushCurrent();
+    c.updateColorMaterial();
+  }
 }
 
 void Context::exec_GetLightfv(GLenum light, GLenum pname, GLfloat* params) {
@@ -531,6 +531,9 @@ void Context::exec_GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
   }
   GLfloat scratch[4];  // a null result pointer, as in glGetLightfv
   if (!params) params = scratch;
+  // "update materials" and "update ctx->Light.Material from vertex buffer" (_mesa_GetMaterialfv).
+  c.flushVertices();
+  c.flushCurrent();
   const Material& m = c.lighting.material[face == GL_BACK ? 1 : 0];
   switch (pname) {
     case GL_AMBIENT: std::copy(m.ambient.begin(), m.ambient.end(), params); break;
@@ -538,6 +541,7 @@ void Context::exec_GetMaterialfv(GLenum face, GLenum pname, GLfloat* params) {
     case GL_SPECULAR: std::copy(m.specular.begin(), m.specular.end(), params); break;
     case GL_EMISSION: std::copy(m.emission.begin(), m.emission.end(), params); break;
     case GL_SHININESS: params[0] = m.shininess; break;
+    case GL_COLOR_INDEXES: std::copy(m.indexes.begin(), m.indexes.begin() + 3, params); break;
     default: c.setError(GL_INVALID_ENUM);
   }
 }

@@ -36,60 +36,6 @@ MatrixStack& ContextImpl::currentStack() {
   }
 }
 
-void ContextImpl::drawPending() {
-  mergeable = false;
-  if (batch.prims.empty()) return;
-  materialPending = false;
-  drawBatch(*this);
-}
-
-void ContextImpl::flushVertices() {
-  // Between glBegin and glEnd the open primitive must stay whole: the few calls allowed there
-  // that change state (glMaterial) take effect on the pending batch instead.
-  if (insideBeginEnd) return;
-  const bool stored = storedVertices || !batch.prims.empty();
-  drawPending();
-  if (!stored) return;  // FLUSH_VERTICES acts only when vertices were stored
-  // vbo_exec_FlushVertices_internal(FLUSH_STORED_VERTICES): copy_to_current, vbo_reset_all_attr.
-  copyFormatMaterialsToState();
-  perVertexAttribs = 0;
-  formatHasPosition = false;
-  storedVertices = false;
-}
-
-void ContextImpl::addMaterialToFormat(int attr) {
-  const unsigned bit = kAttribMaterial0 << attr;
-  if (perVertexAttribs & bit) return;
-  perVertexAttribs |= bit;
-  // The value until now: the material state (attribute 2 * property + face).
-  const Vec4 v = lighting.material[attr & 1].property(attr / 2);
-  std::copy(v.begin(), v.end(), execMaterial[attr]);
-  // The vertices already pending carried the state's value.
-  for (int ch = 0; ch < 4; ++ch) batch.mat[attr][ch].assign(batch.size(), v[ch]);
-}
-
-void ContextImpl::copyFormatMaterialsToState() {
-  if (!(perVertexAttribs & kAttribMaterials)) return;
-  for (int attr = 0; attr < kMaterialAttribs; ++attr) {
-    if (perVertexAttribs & (kAttribMaterial0 << attr)) lighting.material[attr & 1].setProperty(attr / 2, execMaterial[attr]);
-  }
-  // Then, when the colour in the format changed, colour material takes it again (the end of
-  // vbo_exec_copy_to_current). glff updates the colour at glColor time, so it takes a colour in the
-  // format as changed; Mesa would not for a glColor repeating the colour it last copied.
-  if ((perVertexAttribs & kAttribColor) && lighting.colorMaterialEnabled) updateColorMaterial();
-}
-
-void ContextImpl::updateColorMaterial() {
-  const auto mask = lighting.trackedMask();
-  for (int f = 0; f < 2; ++f) {
-    Material& m = lighting.material[f];
-    if (mask[f] & kMatAmbient) m.ambient = current.color;
-    if (mask[f] & kMatDiffuse) m.diffuse = current.color;
-    if (mask[f] & kMatSpecular) m.specular = current.color;
-    if (mask[f] & kMatEmission) m.emission = current.color;
-  }
-}
-
 namespace {
 
 std::string vec(const float* v, int n) {

@@ -37,13 +37,6 @@ void compileError(ContextImpl& c, GLenum error) {
   if (c.lists.executeToo()) c.setError(error);
 }
 
-// Mesa's material attribute order: ambient, diffuse, specular, emission, shininess, front then back.
-GLenum materialFace(int i) { return (i & 1) ? GL_BACK : GL_FRONT; }
-GLenum materialPname(int i) {
-  constexpr GLenum kPnames[] = {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION, GL_SHININESS};
-  return kPnames[i / 2];
-}
-
 // u_prim_vertex_count's minimum vertex count per mode.
 uint32_t minVertices(GLenum mode) {
   switch (mode) {
@@ -161,7 +154,7 @@ struct ListCompiler {
   // compile_vertex_list, and copy_to_current: the compiler's view of the current values.
   static void store(ContextImpl& c, std::shared_ptr<VertexNode> node) {
     ListState& L = c.lists;
-    copyAttribs(L.seen, L.vtx, node->format);
+    saveCopyToCurrent(L, node->format);
     if (node->prims.empty()) return;
     compileNode(*node);
     L.building->nodes.push_back(node);
@@ -216,6 +209,15 @@ struct ListCompiler {
     L.node = std::move(next);
   }
 
+  // The save module's copy_to_current: the values of the vertex being built, for the attributes of
+  // `format`, become the compiler's current values (ListState.CurrentAttrib and CurrentMaterial,
+  // which save_Materialfv compares a glMaterial outside glBegin/glEnd with).
+  static void saveCopyToCurrent(ListState& L, unsigned format) {
+    copyAttribs(L.seen, L.vtx, format);
+    for (int i = 0; i < kMaterialAttribs; ++i)
+      if (format & (kAttribMaterial0 << i)) std::copy(L.vtx.material[i], L.vtx.material[i] + 4, L.material[i]);
+  }
+
   static void copyAttribs(ListVertex& to, const ListVertex& from, unsigned bits) {
     if (bits & kAttribNormal) std::copy(from.normal, from.normal + 3, to.normal);
     if (bits & kAttribColor) std::copy(from.color, from.color + 4, to.color);
@@ -235,7 +237,7 @@ struct ListCompiler {
   // it does not store taken from the current state; then its last vertex's become current.
   static void playNode(Context& x, const VertexNode& n) {
     ContextImpl& c = x.impl();
-    c.flushVertices();  // FLUSH_FOR_DRAW
+    c.flushForDraw();
     if (c.insideBeginEnd && n.prims.front().begin) {
       c.setError(GL_INVALID_OPERATION);  // "draw operation inside glBegin/End"
       return;
@@ -272,44 +274,36 @@ struct ListCompiler {
           if (n.format & (kAttribMaterial0 << m))
             for (int ch = 0; ch < 4; ++ch) b.mat[m][ch].push_back(v.material[m][ch]);
     }
-    // What the node stores is what varies per vertex in this draw; the flush after it starts the
-    // immediate-mode format again, as the FLUSH_FOR_DRAW before it did.
-    c.perVertexAttribs = n.format;
+    // What the node stores is what varies per vertex in this draw.
     b.prims = n.draws;
-    c.flushVertices();
+    drawNow(c, n.format);
     if (!n.noCurrentUpdate) copyToCurrent(c, n);
   }
 
-  // playback_copy_to_current: the node's last stored vertex (before the line-loop copy).
+  // playback_copy_to_current: the node's last stored vertex (before the line-loop copy) becomes
+  // current; a value that changes marks its glPopAttrib group (copy_vao), a changed colour moves
+  // the tracked material.
   static void copyToCurrent(ContextImpl& c, const VertexNode& n) {
     if (n.vertices.empty()) return;
     const ListVertex& v = n.vertices[n.lastVertex];
-    // copy_vao: a value that differs marks its glPopAttrib group as changed.
-    auto copy = [&](unsigned bit, float* to, const float* from, int count, GLbitfield group) {
-      if (!(n.format & bit) || std::equal(from, from + count, to)) return false;
-      std::copy(from, from + count, to);
-      c.changed(group);
-      return true;
+    bool colorChanged = false;
+    auto copy = [&](unsigned bit, int attr, const float* value, int size) {
+      if (!(n.format & bit)) return;
+      float now[4], next[4] = {0, 0, 0, 1};
+      std::copy(value, value + size, next);
+      currentAttrib(c, attr, now);
+      if (std::memcmp(now, next, sizeof now) == 0) return;
+      setCurrentAttrib(c, attr, next);
+      colorChanged |= attr == kVboColor0;
+      c.changed(attr >= kVboMat0 ? GL_LIGHTING_BIT : GL_CURRENT_BIT);
     };
-    copy(kAttribNormal, c.current.normal.data(), v.normal, 3, GL_CURRENT_BIT);
-    const bool colorChanged = copy(kAttribColor, c.current.color.data(), v.color, 4, GL_CURRENT_BIT);
-    copy(kAttribSecondary, c.current.secondaryColor.data(), v.secondary, 3, GL_CURRENT_BIT);
-    copy(kAttribFog, &c.current.fogCoord, &v.fog, 1, GL_CURRENT_BIT);
-    if ((n.format & kAttribEdge) && c.current.edgeFlag != v.edge) {
-      c.current.edgeFlag = v.edge;
-      c.changed(GL_CURRENT_BIT);
-    }
-    for (int i = 0; i < kMaterialAttribs; ++i) {
-      Material& m = c.lighting.material[i & 1];
-      const unsigned bit = kAttribMaterial0 << i;
-      switch (i / 2) {
-        case 0: copy(bit, m.ambient.data(), v.material[i], 4, GL_LIGHTING_BIT); break;
-        case 1: copy(bit, m.diffuse.data(), v.material[i], 4, GL_LIGHTING_BIT); break;
-        case 2: copy(bit, m.specular.data(), v.material[i], 4, GL_LIGHTING_BIT); break;
-        case 3: copy(bit, m.emission.data(), v.material[i], 4, GL_LIGHTING_BIT); break;
-        default: copy(bit, &m.shininess, v.material[i], 1, GL_LIGHTING_BIT);
-      }
-    }
+    const float edge = v.edge ? 1.0f : 0.0f;
+    copy(kAttribNormal, kVboNormal, v.normal, 3);
+    copy(kAttribColor, kVboColor0, v.color, 4);
+    copy(kAttribSecondary, kVboColor1, v.secondary, 3);
+    copy(kAttribFog, kVboFog, &v.fog, 1);
+    copy(kAttribEdge, kVboEdgeFlag, &edge, 1);
+    for (int i = 0; i < kMaterialAttribs; ++i) copy(kAttribMaterial0 << i, kVboMat0 + i, v.material[i], 4);
     if (colorChanged && c.lighting.colorMaterialEnabled) c.updateColorMaterial();
   }
 
@@ -320,8 +314,10 @@ struct ListCompiler {
       // A continued primitive starts with vertices the immediate-mode replay has already sent.
       for (uint32_t j = p.start + (p.begin ? 0 : std::min(n.wrapCount, p.count)); j < p.start + p.count; ++j) {
         const ListVertex& v = n.vertices[j];
+        // Materials go in as the vertex attributes they are (loopback's VertexAttrib*fvNV by the
+        // node's attribute size), not through glMaterial: colour material does not filter them.
         for (int i = 0; i < kMaterialAttribs; ++i)
-          if (n.format & (kAttribMaterial0 << i)) x.Materialfv(materialFace(i), materialPname(i), v.material[i]);
+          if (n.format & (kAttribMaterial0 << i)) vboAttrib(x.impl(), kVboMat0 + i, i / 2 == 4 ? 1 : 4, v.material[i]);
         if (n.format & kAttribNormal) x.Normal3fv(v.normal);
         if (n.format & kAttribColor) x.Color4fv(v.color);
         if (n.format & kAttribSecondary) x.SecondaryColor3fv(v.secondary);
@@ -402,7 +398,10 @@ void listAttrib(ContextImpl& c, unsigned bit, const float* v) {
   ListState& L = c.lists;
   const VertexNode& n = *L.node;
   if (!(n.format & bit)) {
+    // upgrade_vertex: the node so far is stored (wrap_buffers), then copy_to_current, then the
+    // attribute joins the format.
     if (!n.vertices.empty()) ListCompiler::wrap(c, bit);
+    ListCompiler::saveCopyToCurrent(L, L.node->format & ~bit);
     L.node->format |= bit;
   }
   setAttrib(L.vtx, bit, v);
@@ -586,8 +585,8 @@ void Context::exec_NewList(GLuint name, GLenum mode) {
   ContextImpl& c = *impl_;
   ListState& L = c.lists;
   if (L.compiling()) return c.setError(GL_INVALID_OPERATION);  // save_NewList, whatever the arguments
+  c.flushCurrent();  // _mesa_NewList: FLUSH_CURRENT, before the begin/end check
   GLFF_OUTSIDE_BEGIN_END(c);
-  c.flushVertices();
   if (name == 0) return c.setError(GL_INVALID_VALUE);
   if (mode != GL_COMPILE && mode != GL_COMPILE_AND_EXECUTE) return c.setError(GL_INVALID_ENUM);
   L.name = name;
@@ -631,7 +630,7 @@ void Context::exec_CallList(GLuint list) {
     L.savePrim = ListState::SavePrim::Unknown;
     if (!L.executeToo()) return;
   }
-  c.flushVertices();  // FLUSH_CURRENT
+  c.flushCurrent();
   if (list == 0) return c.setError(GL_INVALID_VALUE);
   ListCompiler::execute(*this, list);  // level 1 (callDepth starts there): a list calling itself runs 64 times
 }

@@ -12,6 +12,8 @@
 // (the compiler drops what the state does not ask for); lightKernel<RuntimeKey> is the general path
 // that reads the same flags at run time. Both execute the same operations, so they give the same
 // bits; tests/lighting_test.cpp checks that for every key.
+#include <algorithm>
+#include <bit>
 #include <cmath>
 
 #include "mesa_rules.h"
@@ -22,22 +24,59 @@ namespace glff {
 namespace {
 
 // perVertexMaterial: some material property comes from the vertex (colour material or glMaterial
-// between vertices) rather than from the state.
+// between vertices) rather than from the state. backQuirk: LightingKey::backProductQuirk, which
+// only the general kernel handles.
 struct RuntimeKey {
-  bool twoSide, separate, localViewer, shininessZero, perVertexMaterial;
+  bool twoSide, separate, localViewer, shininessZero, perVertexMaterial, backQuirk;
   explicit RuntimeKey(const LightingKey& k)
       : twoSide(k.twoSide),
         separate(k.separateSpecular),
         localViewer(k.localViewer),
         shininessZero(k.shininessZero),
-        perVertexMaterial((k.tracked[0] | k.tracked[1] | k.varyingMat[0] | k.varyingMat[1]) != 0) {}
+        perVertexMaterial((k.tracked[0] | k.tracked[1] | k.varyingMat[0] | k.varyingMat[1]) != 0),
+        backQuirk(k.backProductQuirk) {}
 };
 
 template <bool TwoSide, bool Separate, bool LocalViewer, bool ShininessZero, bool PerVertexMaterial>
 struct StaticKey {
   static constexpr bool twoSide = TwoSide, separate = Separate, localViewer = LocalViewer,
-                        shininessZero = ShininessZero, perVertexMaterial = PerVertexMaterial;
+                        shininessZero = ShininessZero, perVertexMaterial = PerVertexMaterial, backQuirk = false;
   explicit StaticKey(const LightingKey&) {}
+};
+
+// The temporaries of the vertex program Mesa 22.3 builds for lighting (ffvertex_prog.c
+// build_lighting), followed as far as the back face's light products read them. Mesa writes a back
+// product taken from the vertex with write mask X only (`emit_op2(p, OPCODE_MUL, tmp, 1, ...)`,
+// the face index where the mask belongs; the 23.1 NIR rewrite removed it), so its green and blue
+// are whatever that register held: an earlier value of the program, or nothing (undefined).
+// get_temp takes the lowest free register, reserve_temp keeps it for the whole program, and
+// release_temp frees it; only the y and z components matter here.
+struct FfvpTemps {
+  uint32_t inUse = 0, reserved = 0;
+  float y[32], z[32];
+  FfvpTemps() {
+    std::fill(std::begin(y), std::end(y), mesa::undefinedValue());
+    std::fill(std::begin(z), std::end(z), mesa::undefinedValue());
+  }
+  int get() {
+    const int i = std::countr_one(inUse) & 31;
+    inUse |= 1u << i;
+    return i;
+  }
+  int reserve() {
+    const int i = get();
+    reserved |= 1u << i;
+    return i;
+  }
+  void release(int i) {
+    if (i >= 0 && !((reserved >> i) & 1u)) inUse &= ~(1u << i);
+  }
+  void write(int i, float yy, float zz) {
+    y[i] = yy;
+    z[i] = zz;
+  }
+  // emit_normalize_vec3's scratch register: its x only.
+  void normalizeScratch() { release(get()); }
 };
 
 // max(x, 0) as NIR fmax: NaN gives 0.
@@ -113,38 +152,43 @@ template <bool Fma, class K>
       for (int c = 0; c < 3; ++c) eyeHat[c] = V[c] * s;
     }
 
+    // The registers the program takes before its light loop: the transformed normal (unless the
+    // raw input serves) and its normalisation, lit, dots, the colour accumulators.
+    FfvpTemps T;
+    int eyeTemp = -1, eyeHatTemp = -1;
+    if (k.backQuirk) {
+      if (ds.key.eyeSpace || ds.key.normalize || !ds.key.rescale) {
+        T.reserve();
+        if (ds.key.normalize) T.normalizeScratch();
+      }
+      T.get();  // lit
+      T.get();  // dots
+      T.get();  // _col0
+      if (k.separate) T.get();
+      T.get();  // _bfc0
+      if (k.separate) T.get();
+    }
+
     for (int li = 0; li < ds.key.lightCount; ++li) {
       const LightDerived& L = ds.lights[li];
       // VP_pli: unit vector from the vertex to the light.
       float VP[3], d2 = 0, rs = 0;
+      int tVP = -1, tDist = -1, tAtt = -1, tHalf = -1;
       if (L.positional) {
         for (int c = 0; c < 3; ++c) VP[c] = L.P[c] - V[c];
         d2 = mesa::dp3(VP, VP);
         rs = mesa::rsq(d2);
         for (float& c : VP) c *= rs;
+        if (k.backQuirk) {
+          if (eyeTemp < 0) eyeTemp = T.reserve();
+          tVP = T.get();
+          tDist = T.get();
+          T.write(tVP, VP[1], VP[2]);
+          T.write(tDist, rs, rs);
+        }
       } else {
         for (int c = 0; c < 3; ++c) VP[c] = L.VPinf[c];
       }
-      // h_i, always normalised.
-      float H[3] = {0, 0, 0};
-      if (!k.shininessZero) {
-        if (k.localViewer) {
-          for (int c = 0; c < 3; ++c) H[c] = VP[c] - eyeHat[c];
-          const float s = mesa::rsq(mesa::dp3(H, H));
-          for (float& c : H) c *= s;
-        } else if (!L.positional) {
-          for (int c = 0; c < 3; ++c) H[c] = L.Hinf[c];
-        } else {
-          H[0] = VP[0];
-          H[1] = VP[1];
-          H[2] = VP[2] + 1.0f;
-          const float s = mesa::rsq(mesa::dp3(H, H));
-          for (float& c : H) c *= s;
-        }
-      }
-      const float nL = mesa::dp3(N, VP);
-      const float nH = k.shininessZero ? nL : mesa::dp3(N, H);
-
       // Attenuation (calculate_light_attenuation): spot factor, then 1/(k0 + k1 d + k2 d^2).
       bool hasAtt = false;
       float att = 1.0f;
@@ -153,19 +197,71 @@ template <bool Fma, class K>
         const float negVP[3] = {-VP[0], -VP[1], -VP[2]};
         const float spot = mesa::dp3(negVP, L.spotDir);
         const float inside = L.cosCutoff < spot ? 1.0f : 0.0f;  // strict, as nir_slt
-        spotAtt = inside * mesa::powT<Fma>(std::fabs(spot), L.spotExponent);
+        const float spotPow = mesa::powT<Fma>(std::fabs(spot), L.spotExponent);
+        spotAtt = inside * spotPow;
         att = spotAtt;
         hasAtt = true;
+        if (k.backQuirk) {
+          const int tSpot = T.get(), tSlt = T.get();
+          tAtt = T.get();
+          T.write(tSpot, spotPow, spotPow);
+          T.write(tSlt, inside, inside);
+          T.write(tAtt, spotAtt, spotAtt);
+          T.release(tSpot);
+          T.release(tSlt);
+        }
       }
       if (L.attenuated) {
         // After NIR's rewrites frcp(frsq a) -> fsqrt a and fsqrt a * fsqrt a -> |a|, the distance
         // vector (1, d, d^2) is (rs*d, d, |d2|), dotted with (k0, k1, k2) from the last component.
         const float d = std::sqrt(std::fabs(d2));
         const float dist[3] = {rs * d, d, std::fabs(d2)};
-        const float distAtt = 1.0f / mesa::dp3(L.k, dist);
+        const float den = mesa::dp3(L.k, dist);
+        const float distAtt = 1.0f / den;
         att = L.spot ? distAtt * spotAtt : distAtt;
         hasAtt = true;
+        if (k.backQuirk) {
+          if (tAtt < 0) tAtt = T.get();
+          T.write(tDist, L.spot ? distAtt : den, L.spot ? distAtt : den);
+          T.write(tAtt, att, att);
+        }
       }
+      if (k.backQuirk) T.release(tDist);
+
+      // h_i, always normalised.
+      float H[3] = {0, 0, 0};
+      if (!k.shininessZero) {
+        if (k.localViewer) {
+          for (int c = 0; c < 3; ++c) H[c] = VP[c] - eyeHat[c];
+          const float s = mesa::rsq(mesa::dp3(H, H));
+          for (float& c : H) c *= s;
+          if (k.backQuirk) {
+            if (eyeHatTemp < 0) {  // get_eye_position_normalized, the first time
+              if (eyeTemp < 0) eyeTemp = T.reserve();
+              eyeHatTemp = T.reserve();
+              T.normalizeScratch();
+            }
+            tHalf = T.get();
+            T.normalizeScratch();
+            T.write(tHalf, H[1], H[2]);
+          }
+        } else if (!L.positional) {
+          for (int c = 0; c < 3; ++c) H[c] = L.Hinf[c];
+        } else {
+          H[0] = VP[0];
+          H[1] = VP[1];
+          H[2] = VP[2] + 1.0f;
+          const float s = mesa::rsq(mesa::dp3(H, H));
+          for (float& c : H) c *= s;
+          if (k.backQuirk) {
+            tHalf = T.get();
+            T.normalizeScratch();
+            T.write(tHalf, H[1], H[2]);
+          }
+        }
+      }
+      const float nL = mesa::dp3(N, VP);
+      const float nH = k.shininessZero ? nL : mesa::dp3(N, H);
 
       for (int f = 0; f < faces; ++f) {
         // The back face lights the negated normal: dots = -(n.VP, n.h), the back shininess.
@@ -177,6 +273,23 @@ template <bool Fma, class K>
           amb[c] = (t & kMatAmbient) ? L.ambient[c] * mv[f][0][c] : L.prodAmbient[f][c];
           dif[c] = (t & kMatDiffuse) ? L.diffuse[c] * mv[f][1][c] : L.prodDiffuse[f][c];
           spe[c] = (t & kMatSpecular) ? L.specular[c] * mv[f][2][c] : L.prodSpecular[f][c];
+        }
+        if (k.backQuirk) {
+          // Each product from the vertex takes a register, ambient, diffuse, specular in turn;
+          // the front face's are written whole and freed before the back face takes its own.
+          float* prod[3] = {amb, dif, spe};
+          int regs[3] = {-1, -1, -1};
+          for (int q = 0; q < 3; ++q) {
+            if (!(t & (1u << q))) continue;
+            regs[q] = T.get();
+            if (f == 0) {
+              T.write(regs[q], prod[q][1], prod[q][2]);
+            } else {
+              prod[q][1] = T.y[regs[q]];
+              prod[q][2] = T.z[regs[q]];
+            }
+          }
+          for (int r : regs) T.release(r);
         }
         const float shininess = (t & kMatShininess) ? mv[f][4][0] : ds.shininess[f];
         float lx, ly, lz;
@@ -205,6 +318,11 @@ template <bool Fma, class K>
         } else {
           for (int c = 0; c < 3; ++c) col[f][c] = mesa::mad(lz, spe[c], col[f][c]);
         }
+      }
+      if (k.backQuirk) {
+        T.release(tHalf);
+        T.release(tVP);
+        T.release(tAtt);
       }
     }
 
@@ -250,6 +368,7 @@ constexpr auto kKernels = kernelTable(std::make_integer_sequence<int, 32>{});
 }  // namespace
 
 void lightVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
+  if (ds.key.backProductQuirk) return lightVerticesGeneral(ds, in, out);
   const RuntimeKey k(ds.key);
   const int bits = (k.twoSide ? 1 : 0) | (k.separate ? 2 : 0) | (k.localViewer ? 4 : 0) |
                    (k.shininessZero ? 8 : 0) | (k.perVertexMaterial ? 16 : 0);

@@ -6,6 +6,7 @@
 // Mesa rounds twice; fused operations are spelled out with fmuladd() below.
 #pragma once
 
+#include <bit>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -247,10 +248,17 @@ inline float drawDepthOffset(const float* v0, const float* v1, const float* v2, 
   return units + (dzdx > dzdy ? dzdx : dzdy) * factor;
 }
 
+// A value the vertex program reads from a register component nothing wrote (lighting.cpp,
+// FfvpTemps): NIR gives it an undefined value and LLVM picks what it likes, which is not
+// predictable from outside LLVM. glff carries it as a NaN with its own payload (x86 keeps a NaN
+// operand's payload through arithmetic) and treats it as the NaN it most often is at run time.
+inline float undefinedValue() { return std::bit_cast<float>(0x7fc0deadu); }
+inline bool isUndefined(float x) { return (std::bit_cast<uint32_t>(x) & 0x7fffffffu) == 0x7fc0deadu; }
+
 // Vertex colour clamp in the draw module (do_clamp_vertex_color, draw_llvm.c). The SSE min/max
 // pair it compiles to turns NaN into 1 (measured: colours from 1/0 attenuation and 0*inf).
 inline float clamp01(float x) {
-  if (x != x) return 1.0f;
+  if (x != x) return isUndefined(x) ? 1.0f : 1.0f;
   return x > 0.0f ? (x < 1.0f ? x : 1.0f) : 0.0f;
 }
 

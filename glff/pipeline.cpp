@@ -233,7 +233,7 @@ class Assembler {
         break;
       case GL_QUADS:
         for (uint32_t i = 0; i + 3 < n; i += 4) {
-          if (pipeline || ds_.flat || indexed_) {
+          if (pipeline || (ds_.flat && !rs_.constantColor) || indexed_) {
             tri(i, i + 1, i + 3, kE0 | kE2);
             tri(i + 1, i + 2, i + 3, kE0 | kE1, false);
           } else {

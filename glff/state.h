@@ -54,23 +54,31 @@ struct Material {
   Vec4 specular{0, 0, 0, 1};
   Vec4 emission{0, 0, 0, 1};
   float shininess = 0;
+  // The rest of Mesa's four-float shininess attribute: (0, 0, 0) at first, (0, 0, 1) once a
+  // glMaterial has set it (init_material, COPY_CLEAN_4V); it decides whether a copy changes it.
+  std::array<float, 3> shininessRest{0, 0, 0};
+  Vec4 indexes{0, 1, 1, 0};  // GL_COLOR_INDEXES: stored, colour-index mode does not exist
 
   // Property p in the order of the per-vertex material attributes (0 ambient, 1 diffuse,
-  // 2 specular, 3 emission, 4 shininess), as the four floats of its attribute: the shininess is
-  // (s, 0, 0, 1), and setting it takes v[0].
+  // 2 specular, 3 emission, 4 shininess, 5 colour indexes), as the four floats of its attribute.
   Vec4 property(int p) const {
     switch (p) {
       case 0: return ambient;
       case 1: return diffuse;
       case 2: return specular;
       case 3: return emission;
-      default: return Vec4{shininess, 0, 0, 1};
+      case 4: return Vec4{shininess, shininessRest[0], shininessRest[1], shininessRest[2]};
+      default: return indexes;
     }
   }
   void setProperty(int p, const float* v) {
-    Vec4* dst = p == 0 ? &ambient : p == 1 ? &diffuse : p == 2 ? &specular : p == 3 ? &emission : nullptr;
-    if (dst) std::copy(v, v + 4, dst->begin());
-    else shininess = v[0];
+    Vec4* dst = p == 0 ? &ambient : p == 1 ? &diffuse : p == 2 ? &specular : p == 3 ? &emission : p == 5 ? &indexes : nullptr;
+    if (dst) {
+      std::copy(v, v + 4, dst->begin());
+    } else {
+      shininess = v[0];
+      std::copy(v + 1, v + 4, shininessRest.begin());
+    }
   }
 };
 
@@ -123,6 +131,7 @@ struct Lighting {
 struct Viewport {
   int x = 0, y = 0, width = 0, height = 0;
   double nearVal = 0.0, farVal = 1.0;
+  bool operator==(const Viewport&) const = default;
 };
 
 struct Polygon {
@@ -137,6 +146,7 @@ struct Polygon {
   bool offsetFill = false, offsetLine = false, offsetPoint = false;
   bool anyOffset() const { return offsetFill || offsetLine || offsetPoint; }
   bool stipple = false;  // GL_POLYGON_STIPPLE (Mesa keeps it in the polygon group)
+  bool operator==(const Polygon&) const = default;
 };
 
 // glLineStipple and GL_LINE_STIPPLE (GL 1.5 section 3.4.2, table 6.11): the factor is kept clamped
@@ -165,6 +175,7 @@ struct Fog {
   float index = 0;  // GL_FOG_INDEX: stored, colour-index mode does not exist
   GLenum coordSource = GL_FRAGMENT_DEPTH;
   GLenum distanceMode = GL_EYE_PLANE_ABSOLUTE_NV;
+  bool operator==(const Fog&) const = default;
 };
 
 // glHint targets (GL 1.5 table 6.29); llvmpipe acts on none of them.
@@ -176,6 +187,7 @@ struct Hints {
   GLenum fog = GL_DONT_CARE;
   GLenum generateMipmap = GL_DONT_CARE;
   GLenum textureCompression = GL_DONT_CARE;
+  bool operator==(const Hints&) const = default;
 };
 
 struct DepthState {
@@ -183,11 +195,13 @@ struct DepthState {
   GLenum func = GL_LESS;
   bool writeMask = true;
   double clear = 1.0;
+  bool operator==(const DepthState&) const = default;
 };
 
 struct Scissor {
   bool enabled = false;
   int x = 0, y = 0, width = 0, height = 0;
+  bool operator==(const Scissor&) const = default;
 };
 
 // Blending, the alpha test and the colour mask (GL 1.5 sections 4.1.3, 4.1.8, 4.2.2).
@@ -201,6 +215,7 @@ struct ColorOps {
   float alphaRef = 0;
   float alphaRefUnclamped = 0;
   std::array<bool, 4> colorMask{true, true, true, true};
+  bool operator==(const ColorOps&) const = default;
 };
 
 struct MatrixStack {
@@ -217,6 +232,7 @@ struct Current {
   Vec3 normal{0, 0, 1};
   float fogCoord = 0;
   bool edgeFlag = true;
+  bool operator==(const Current&) const = default;
 };
 
 // Vertices between glBegin and glEnd (and consecutive glBegin/glEnd blocks that Mesa's vbo module
@@ -229,6 +245,9 @@ struct Primitive {
   // From glDrawElements/glDrawRangeElements: llvmpipe splits such quads on the 1-3 diagonal and
   // cuts long draws into 1024-vertex segments (draw_pt_vsplit.c), not 4096.
   bool indexed = false;
+  // vbo's markers: the primitive starts at its glBegin and ends at its glEnd, rather than going on
+  // from or into another vertex buffer (vbo_exec_wrap_buffers).
+  bool begin = true, end = true;
 };
 
 struct VertexBatch {

@@ -115,6 +115,8 @@ void validate(ContextImpl& ctx, DerivedState& out) {
     for (int prop = 0; prop < 5; ++prop)
       if (varying & (kAttribMaterial0 << (2 * prop + f))) key.varyingMat[f] |= 1u << prop;
   out.colorSum = key.separateSpecular;
+  key.backProductQuirk =
+      key.twoSide && ((key.tracked[1] | key.varyingMat[1]) & (kMatAmbient | kMatDiffuse | kMatSpecular)) != 0;
 
   // check_active_shininess: shininess 0 on the faces in use and not per vertex.
   auto activeShininess = [&](int f) {

@@ -27,6 +27,10 @@ struct LightingKey {
   // (colour material, only when the colour is per vertex) or from glMaterial between vertices.
   std::array<unsigned, 2> tracked{0, 0};
   std::array<unsigned, 2> varyingMat{0, 0};
+  // The back face takes a light product from the vertex (two-sided, with the back ambient,
+  // diffuse or specular per vertex): Mesa 22.3's vertex program then writes only its red channel
+  // (lighting.cpp, FfvpTemps).
+  bool backProductQuirk = false;
   int lightCount = 0;
   std::string to_string() const;
 };

@@ -244,6 +244,13 @@ Result runScene(const Job& job, const Options& opt, const std::map<std::string, 
     r.status = k != known.end() ? "known" : "pass";
     r.detail = k != known.end() ? k->second.reason : (r.stats.differing ? scene.header.tolReason : "");
   }
+  // A generated scene that fails is written out, so that it can be rerun and reduced as a file.
+  if (r.status == "fail" && job.path.empty()) {
+    const std::string file = opt.out + "/" + safeName(job.id) + ".scene";
+    std::filesystem::create_directories(opt.out);
+    std::ofstream(file) << job.text;
+    r.diagnostics.push_back("the generated scene is in " + file);
+  }
   if (opt.images) {
     const std::string base = safeName(job.id);
     r.imgMesa = "images/" + base + "-mesa.png";
