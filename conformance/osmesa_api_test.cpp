@@ -132,6 +132,38 @@ Result run(const Api& gl, const Case& c) {
 
 }  // namespace
 
+// Where Mesa corrupts memory, glff refuses (docs/robustness.md): OSMesaPixelStore(OSMESA_ROW_LENGTH,
+// -5) keeps the row length it had, and a draw and glFinish then write only the user's buffer
+// (guard bytes on both sides stay as they were). Run on glff alone: Mesa 22.3 writes before the
+// buffer here.
+bool refusesNegativeRowLength(const Api& gl) {
+  constexpr int W = 16, H = 8, kGuard = 4096;
+  OSMesaContext ctx = gl.CreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
+  if (!ctx) return false;
+  std::vector<uint8_t> mem(kGuard + W * H * 4 + kGuard, 0x5A);
+  uint8_t* buf = mem.data() + kGuard;
+  if (!gl.MakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) return false;
+  gl.PixelStore(OSMESA_ROW_LENGTH, 12);
+  gl.PixelStore(OSMESA_ROW_LENGTH, -5);
+  GLint row = 0;
+  gl.GetIntegerv(OSMESA_ROW_LENGTH, &row);
+  gl.ClearColor(1, 0, 0, 1);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  gl.Begin(GL_TRIANGLES);
+  gl.Vertex3f(-1, -1, 0);
+  gl.Vertex3f(1, -1, 0);
+  gl.Vertex3f(0, 1, 0);
+  gl.End();
+  gl.Finish();
+  bool guards = true;
+  for (int i = 0; i < kGuard; ++i) guards &= mem[i] == 0x5A && mem[mem.size() - 1 - i] == 0x5A;
+  gl.MakeCurrent(nullptr, nullptr, 0, 0, 0);
+  gl.DestroyContext(ctx);
+  std::printf("%s negative OSMESA_ROW_LENGTH refused (row length %d, guards %s)\n", row == 12 && guards ? "same" : "DIFF",
+              row, guards ? "intact" : "overwritten");
+  return row == 12 && guards;
+}
+
 int main(int argc, char** argv) {
   if (argc < 2) {
     std::fprintf(stderr, "usage: %s LIBGLFF_OSMESA.so [LIBOSMESA.so]\n", argv[0]);
@@ -189,6 +221,7 @@ int main(int argc, char** argv) {
                 c.yUp, c.rowLength, what.c_str());
     failed += !ok;
   }
-  std::printf("%zu passed, %d failed\n", cases.size() - failed, failed);
+  failed += !refusesNegativeRowLength(a);
+  std::printf("%zu passed, %d failed\n", cases.size() + 1 - failed, failed);
   return failed ? 1 : 0;
 }

@@ -643,7 +643,11 @@ void Context::exec_ArrayElement(GLint i) {
 
 void Context::exec_DrawArrays(GLenum mode, GLint first, GLsizei count) {
   ContextImpl& c = *impl_;
-  if (listRecording(c)) return compileDraw(*this, mode, count, 0, [first](GLsizei k) { return first + k; });
+  // save_DrawArrays passes start + i to glArrayElement as a GLint: x86 wraps it past INT_MAX.
+  if (listRecording(c))
+    return compileDraw(*this, mode, count, 0, [first](GLsizei k) {
+      return static_cast<GLint>(static_cast<uint32_t>(first) + static_cast<uint32_t>(k));
+    });
   GLFF_OUTSIDE_BEGIN_END(c);
   c.flushForDraw();  // before validation
   if (count < 0) {

@@ -245,7 +245,15 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaGetCurrentContext(void) { return current; }
 GLAPI void GLAPIENTRY OSMesaPixelStore(GLint pname, GLint value) {
   if (!current) return;
   switch (pname) {
-    case OSMESA_ROW_LENGTH: current->rowLength = value; break;
+    case OSMESA_ROW_LENGTH:
+      // Mesa 22.3 takes a negative row length and then writes before the user's buffer; glff
+      // refuses it and keeps the row length it had (docs/robustness.md).
+      if (value < 0) {
+        std::fprintf(stderr, "glff: OSMesaPixelStore(OSMESA_ROW_LENGTH, %d): a negative row length is refused\n", value);
+        return;
+      }
+      current->rowLength = value;
+      break;
     case OSMESA_Y_UP: current->yUp = value != 0; break;
     default: std::fprintf(stderr, "Invalid pname in OSMesaPixelStore()\n");
   }
