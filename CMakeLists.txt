@@ -25,6 +25,11 @@ find_path(GLFF_GL_INCLUDE_DIR GL/gl.h REQUIRED)
 #  no -march=native:  CI may run on another CPU; FMA use is decided at run time.
 add_library(glff_options INTERFACE)
 target_compile_options(glff_options INTERFACE -Wall -Wextra -ffp-contract=off -fno-fast-math)
+# GLM (Debian's libglm-dev, header only) as it comes: no GLM_FORCE_INTRINSICS and no aligned
+# types, so its arithmetic is plain scalar code under the flags above. glff uses it for the double
+# arithmetic of the precise mode, where no Mesa bit pattern is to be matched.
+find_package(glm REQUIRED)
+target_link_libraries(glff_options INTERFACE glm::glm)
 target_include_directories(glff_options INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)

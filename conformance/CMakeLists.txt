@@ -5,7 +5,7 @@ pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # exists only with libopencv-dev.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)
 
-add_library(glff_conformance STATIC backends.cpp image_diff.cpp exact_lighting.cpp)
+add_library(glff_conformance STATIC backends.cpp image_diff.cpp exact_lighting.cpp stiff_cases.cpp)
 target_compile_definitions(glff_conformance PUBLIC GL_GLEXT_PROTOTYPES)
 target_include_directories(glff_conformance PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 # The shared library, not the object files: its weak stubs for unimplemented entry points must be
@@ -62,3 +62,8 @@ add_test(NAME stability_vs_exact COMMAND stability_test)
 add_executable(differential_test differential_test.cpp)
 target_link_libraries(differential_test PRIVATE glff_conformance)
 add_test(NAME api_differential COMMAND differential_test 300 1)
+
+# Precision::Fast within 1/255 of the default mode on every corpus scene.
+add_executable(precision_corpus_test precision_corpus_test.cpp)
+target_link_libraries(precision_corpus_test PRIVATE glff_conformance)
+add_test(NAME precision_fast_corpus COMMAND precision_corpus_test ${GLFF_SCENE_DIR})

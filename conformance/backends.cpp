@@ -1,7 +1,9 @@
 #include "backends.h"
 
+#include <algorithm>
 #include <cstdio>
 #include <cstring>
+#include <filesystem>
 
 namespace glff::conformance {
 
@@ -20,6 +22,32 @@ void toBytes(Image& img) {
 }
 
 }  // namespace
+
+RenderSettings settingsOf(const glff::scene::Header& h, glff::Precision precision) {
+  RenderSettings rs;
+  rs.width = h.width;
+  rs.height = h.height;
+  rs.depthBits = h.depthBits;
+  rs.floatBuffer = h.floatBuffer;
+  rs.precision = precision;
+  return rs;
+}
+
+std::vector<std::string> sceneFiles(const std::string& dir) {
+  std::vector<std::string> files;
+  for (const auto& e : std::filesystem::recursive_directory_iterator(dir))
+    if (e.is_regular_file() && e.path().extension() == ".scene") files.push_back(e.path().string());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+
+bool loadSceneOrReport(const std::string& path, glff::scene::Scene& out) {
+  std::vector<glff::scene::Diagnostic> diags;
+  if (glff::scene::loadScene(path, out, diags)) return true;
+  for (const auto& d : diags) std::fprintf(stderr, "%s\n", d.to_string().c_str());
+  if (diags.empty()) std::fprintf(stderr, "%s: cannot read the file\n", path.c_str());
+  return false;
+}
 
 Image renderMesa(const RenderSettings& s, const std::function<void(MesaGL&)>& scene) {
   Image img;
@@ -57,6 +85,7 @@ Image renderGlff(const RenderSettings& s, const std::function<void(glff::Context
   const auto t0 = std::chrono::steady_clock::now();
   glff::ContextConfig config;
   config.depthBits = s.depthBits >= 24 ? 24 : s.depthBits >= 16 ? 16 : 0;
+  config.precision = s.precision;
   glff::Context ctx(config);
   ctx.setFramebuffer(s.width, s.height, s.floatBuffer ? ColorStorage::Float : ColorStorage::Unorm8);
   const auto t1 = std::chrono::steady_clock::now();

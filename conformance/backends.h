@@ -16,6 +16,8 @@
 
 #include <glff/context.h>
 
+#include "scene.h"
+
 namespace glff::conformance {
 
 // Mesa's own entry points, as methods. GL_GLEXT_PROTOTYPES (set by CMake) declares GL 1.4/1.5.
@@ -31,6 +33,7 @@ struct RenderSettings {
   int height = 128;
   int depthBits = 24;
   bool floatBuffer = false;
+  glff::Precision precision = glff::Precision::Default;  // glff only (GLFF_PRECISION when Default)
 };
 
 // What a render produced: RGBA rows bottom-up (OSMesa's layout), as bytes and, for float buffers,
@@ -43,6 +46,15 @@ struct Image {
   double totalMs = 0;        // including context creation and teardown
   std::vector<GLenum> errors;  // glGetError after the scene, until GL_NO_ERROR
 };
+
+// The framebuffer a scene file's header asks for.
+RenderSettings settingsOf(const glff::scene::Header& h, glff::Precision precision = glff::Precision::Default);
+
+// Every .scene file under `dir` (recursively), sorted.
+std::vector<std::string> sceneFiles(const std::string& dir);
+
+// Loads a scene file; on failure prints its diagnostics (file:line:column) to stderr.
+bool loadSceneOrReport(const std::string& path, glff::scene::Scene& out);
 
 // Renders `scene` with Mesa. `scene` receives the MesaGL backend.
 Image renderMesa(const RenderSettings& s, const std::function<void(MesaGL&)>& scene);

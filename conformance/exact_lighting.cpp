@@ -68,8 +68,8 @@ ExactColors exactLighting(const ContextImpl& state, const ExactVertex& v) {
   }
   const auto tracked = L.trackedMask();
   for (int face = 0; face < 2; ++face) {
-    const Material& mat = L.material[face];
-    const unsigned t = tracked[face];
+    const Material& mat = v.material ? (*v.material)[face] : L.material[face];
+    const unsigned t = v.colorTracks ? tracked[face] : 0u;
     auto attr = [&](unsigned bit, const Vec4& value, int c) {
       return (t & bit) ? v.color[c] : static_cast<double>(value[c]);
     };
@@ -119,6 +119,24 @@ ExactColors exactLighting(const ContextImpl& state, const ExactVertex& v) {
     p[3] = clamp01(attr(kMatDiffuse, mat.diffuse, 3));
   }
   return out;
+}
+
+ExactVertex exactVertexOf(const ContextImpl& state, const VertexBatch& b, size_t v) {
+  ExactVertex e;
+  e.position = {b.x[v], b.y[v], b.z[v], b.w[v]};
+  e.normal = {b.nx[v], b.ny[v], b.nz[v]};
+  e.color = {b.r[v], b.g[v], b.b[v], b.a[v]};
+  e.colorTracks = (state.perVertexAttribs & kAttribColor) != 0;
+  if (state.perVertexAttribs & kAttribMaterials) {
+    std::array<Material, 2> m = state.lighting.material;
+    for (int i = 0; i < kMaterialAttribs; ++i) {
+      if (!(state.perVertexAttribs & (kAttribMaterial0 << i))) continue;
+      const float value[4] = {b.mat[i][0][v], b.mat[i][1][v], b.mat[i][2][v], b.mat[i][3][v]};
+      m[i % 2].setProperty(i / 2, value);  // attribute i is property i / 2 of face i % 2
+    }
+    e.material = m;
+  }
+  return e;
 }
 
 }  // namespace glff::conformance

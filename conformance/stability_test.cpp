@@ -1,286 +1,60 @@
-// Numerical stability: per-vertex lit colours from glff and from Mesa (llvmpipe) against the
-// double-precision evaluator of the GL equation (exact_lighting.cpp), on stiff and extreme cases
-// and on random states. Each vertex is drawn as one flat-shaded point into a float framebuffer, so
-// the pixel holds the vertex's clamped colour exactly; the projection matrix puts vertex k on
-// pixel k without touching the eye-space geometry that lighting sees.
+// Numerical stability: per-vertex lit colours from glff (in each precision mode) and from Mesa
+// (llvmpipe) against the double-precision evaluator of the GL equation (exact_lighting.cpp), on
+// the stiff and extreme cases and the random states of stiff_cases.h.
 //
-// Checks: no NaN or Inf in either framebuffer from finite input; glff's colours equal Mesa's bit
-// for bit. Prints the table of docs/numerical-stability.md (case, glff error, Mesa error).
-//   stability_test [--markdown]
+// Checks, per case: no NaN or Inf in any framebuffer from finite input; glff's default mode gives
+// Mesa's colours bit for bit; Precision::Precise is within 1e-6 of the evaluator on every channel
+// the evaluator defines. Prints the table of docs/numerical-stability.md.
+//   stability_test [--markdown] [--verbose]
 #include <cmath>
 #include <cstdio>
-#include <cstdlib>
 #include <cstring>
-#include <functional>
-#include <random>
 #include <string>
 #include <vector>
 
-#include "backends.h"
-#include "exact_lighting.h"
+#include "stiff_cases.h"
 
 using namespace glff::conformance;
+using glff::Precision;
 
 namespace {
 
-struct Case {
-  std::string name;
-  // GL state: called on both backends (templated lambdas through two std::functions).
-  std::function<void(MesaGL&)> mesaSetup;
-  std::function<void(glff::Context&)> glffSetup;
-  std::vector<ExactVertex> vertices;
-};
-
-template <class GL>
-void drawPoints(GL& gl, const std::vector<ExactVertex>& vs) {
-  const int n = static_cast<int>(vs.size());
-  gl.ShadeModel(GL_FLAT);
-  for (int k = 0; k < n; ++k) {
-    // clip = (tx, 0, 0, w): every eye position lands on pixel k of a one-row buffer.
-    GLdouble p[16] = {0};
-    p[12] = (2.0 * (k + 0.5) / n) - 1.0;
-    p[15] = 1.0;
-    gl.MatrixMode(GL_PROJECTION);
-    gl.LoadMatrixd(p);
-    gl.MatrixMode(GL_MODELVIEW);
-    const ExactVertex& v = vs[k];
-    gl.Color4d(v.color[0], v.color[1], v.color[2], v.color[3]);
-    gl.Begin(GL_POINTS);
-    gl.Normal3d(v.normal[0], v.normal[1], v.normal[2]);
-    gl.Vertex4d(v.position[0], v.position[1], v.position[2], v.position[3]);
-    gl.End();
-  }
-}
-
-// The same GL calls as a setup for each backend.
-#define BOTH(...) [](MesaGL& gl) { __VA_ARGS__; }, [](glff::Context& gl) { __VA_ARGS__; }
-
-std::vector<ExactVertex> fan(int n, const std::function<ExactVertex(int)>& f) {
-  std::vector<ExactVertex> v;
-  for (int i = 0; i < n; ++i) v.push_back(f(i));
-  return v;
-}
-
-std::vector<Case> cases() {
-  std::vector<Case> c;
-  // n.h -> 1 with shininess 128: normals tilted by 10^-k radians from the half vector.
-  c.push_back({"shininess 128, n.h -> 1",
-               BOTH({
-                 const GLfloat ks[] = {1, 1, 1, 1}, dir[] = {0, 0, 1, 0};
-                 gl.Enable(GL_LIGHTING);
-                 gl.Enable(GL_LIGHT0);
-                 gl.Lightfv(GL_LIGHT0, GL_POSITION, dir);
-                 gl.Materialfv(GL_FRONT, GL_SPECULAR, ks);
-                 gl.Materialf(GL_FRONT, GL_SHININESS, 128);
-               }),
-               fan(16, [](int i) {
-                 const double a = std::pow(10.0, -i / 2.0);
-                 return ExactVertex{{0, 0, 0, 1}, {std::sin(a), 0, std::cos(a)}, {1, 1, 1, 1}};
-               })});
-  c.push_back({"grazing light (n.l = 1e-7 .. 1e-1)",
-               BOTH({
-                 gl.Enable(GL_LIGHTING);
-                 gl.Enable(GL_LIGHT0);
-                 const GLfloat dir[] = {1, 0, 0, 0};
-                 gl.Lightfv(GL_LIGHT0, GL_POSITION, dir);
-               }),
-               fan(14, [](int i) {
-                 const double e = std::pow(10.0, -7.0 + i / 2.0) * (i % 2 ? -1 : 1);
-                 return ExactVertex{{0, 0, 0, 1}, {e, 0, 1}, {1, 1, 1, 1}};
-               })});
-  for (double len : {1e-18, 1e18}) {
-    char name[64];
-    std::snprintf(name, sizeof name, "normals of length %g, GL_NORMALIZE", len);
-    c.push_back({name,
-                 BOTH({
-                   gl.Enable(GL_LIGHTING);
-                   gl.Enable(GL_LIGHT0);
-                   gl.Enable(GL_NORMALIZE);
-                   const GLfloat p[] = {1, 2, 3, 0};
-                   gl.Lightfv(GL_LIGHT0, GL_POSITION, p);
-                 }),
-                 fan(8, [len](int i) {
-                   const double a = i * 0.7;
-                   return ExactVertex{{0, 0, 0, 1}, {len * std::cos(a), len * std::sin(a), len * 0.5}, {1, 1, 1, 1}};
-                 })});
-  }
-  c.push_back({"positional light exactly on a vertex",
-               BOTH({
-                 gl.Enable(GL_LIGHTING);
-                 gl.Enable(GL_LIGHT0);
-                 const GLfloat p[] = {0.5f, 0.25f, 0, 1};
-                 gl.Lightfv(GL_LIGHT0, GL_POSITION, p);
-                 gl.Lightf(GL_LIGHT0, GL_LINEAR_ATTENUATION, 1);
-               }),
-               fan(4, [](int i) {
-                 return ExactVertex{{i == 0 ? 0.5 : 0.5 + i, 0.25, 0, 1}, {0, 0, 1}, {1, 1, 1, 1}};
-               })});
-  for (double k : {0.0, 1e6}) {
-    char name[64];
-    std::snprintf(name, sizeof name, "attenuation coefficients all %g", k);
-    const float kf = static_cast<float>(k);
-    c.push_back({name,
-                 [kf](MesaGL& gl) {
-                   gl.Enable(GL_LIGHTING);
-                   gl.Enable(GL_LIGHT0);
-                   const GLfloat p[] = {0, 0, 2, 1};
-                   gl.Lightfv(GL_LIGHT0, GL_POSITION, p);
-                   for (GLenum a : {GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION})
-                     gl.Lightf(GL_LIGHT0, a, kf);
-                 },
-                 [kf](glff::Context& gl) {
-                   gl.Enable(GL_LIGHTING);
-                   gl.Enable(GL_LIGHT0);
-                   const GLfloat p[] = {0, 0, 2, 1};
-                   gl.Lightfv(GL_LIGHT0, GL_POSITION, p);
-                   for (GLenum a : {GL_CONSTANT_ATTENUATION, GL_LINEAR_ATTENUATION, GL_QUADRATIC_ATTENUATION})
-                     gl.Lightf(GL_LIGHT0, a, kf);
-                 },
-                 fan(6, [](int i) { return ExactVertex{{0.3 * i, 0, 0, 1}, {0, 0, 1}, {1, 1, 1, 1}}; })});
-  }
-  c.push_back({"emission > 1 and negative light colours",
-               BOTH({
-                 gl.Enable(GL_LIGHTING);
-                 gl.Enable(GL_LIGHT0);
-                 const GLfloat e[] = {1.5f, -0.5f, 0.25f, 1}, d[] = {-2, 0.5f, 3, 1};
-                 gl.Materialfv(GL_FRONT, GL_EMISSION, e);
-                 gl.Lightfv(GL_LIGHT0, GL_DIFFUSE, d);
-               }),
-               fan(6, [](int i) { return ExactVertex{{0, 0, 0, 1}, {0.2 * i, 0, 1}, {1, 1, 1, 1}}; })});
-  c.push_back({"near-singular modelview (scale 1e-6 in z), GL_NORMALIZE",
-               BOTH({
-                 gl.Enable(GL_LIGHTING);
-                 gl.Enable(GL_LIGHT0);
-                 gl.Enable(GL_NORMALIZE);
-                 const GLfloat p[] = {1, 1, 1, 0};
-                 gl.Lightfv(GL_LIGHT0, GL_POSITION, p);
-                 gl.Scalef(1, 1, 1e-6f);
-               }),
-               fan(8, [](int i) {
-                 const double a = i * 0.8;
-                 return ExactVertex{{0, 0, 0, 1}, {std::cos(a), std::sin(a), 1e-3 * i}, {1, 1, 1, 1}};
-               })});
-  c.push_back({"spot exponent 128, cutoff 1 degree",
-               BOTH({
-                 gl.Enable(GL_LIGHTING);
-                 gl.Enable(GL_LIGHT0);
-                 const GLfloat p[] = {0, 0, 1, 1}, d[] = {0, 0, -1};
-                 gl.Lightfv(GL_LIGHT0, GL_POSITION, p);
-                 gl.Lightfv(GL_LIGHT0, GL_SPOT_DIRECTION, d);
-                 gl.Lightf(GL_LIGHT0, GL_SPOT_CUTOFF, 1);
-                 gl.Lightf(GL_LIGHT0, GL_SPOT_EXPONENT, 128);
-               }),
-               fan(10, [](int i) { return ExactVertex{{1e-3 * i * i, 0, 0, 1}, {0, 0, 1}, {1, 1, 1, 1}}; })});
-  c.push_back({"local viewer with a vertex at the eye",
-               BOTH({
-                 gl.Enable(GL_LIGHTING);
-                 gl.Enable(GL_LIGHT0);
-                 gl.LightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);
-                 const GLfloat ks[] = {1, 1, 1, 1};
-                 gl.Materialfv(GL_FRONT, GL_SPECULAR, ks);
-                 gl.Materialf(GL_FRONT, GL_SHININESS, 10);
-               }),
-               fan(4, [](int i) { return ExactVertex{{0, 0, -0.5 * i, 1}, {0, 0, 1}, {1, 1, 1, 1}}; })});
-  c.push_back({"coordinates of 1e5, positional light",
-               BOTH({
-                 gl.Enable(GL_LIGHTING);
-                 gl.Enable(GL_LIGHT0);
-                 const GLfloat p[] = {1e5f, 1e5f, 1e5f, 1};
-                 gl.Lightfv(GL_LIGHT0, GL_POSITION, p);
-               }),
-               fan(6, [](int i) { return ExactVertex{{1e5 - 10.0 * i, 1e5, 0, 1}, {0, 0.6, 0.8}, {1, 1, 1, 1}}; })});
-  return c;
-}
-
-// Random lighting state: random lights, materials and a random rigid or scaled modelview.
-template <class GL>
-void randomState(GL& gl, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<float> u(-1, 1), p(0, 1);
-  gl.Enable(GL_LIGHTING);
-  if (rng() % 2) gl.LightModeli(GL_LIGHT_MODEL_LOCAL_VIEWER, 1);
-  if (rng() % 3 == 0) gl.LightModeli(GL_LIGHT_MODEL_COLOR_CONTROL, GL_SEPARATE_SPECULAR_COLOR);
-  if (rng() % 2) gl.Enable(GL_NORMALIZE);
-  gl.Rotatef(360 * p(rng), u(rng), u(rng), u(rng));
-  if (rng() % 2) gl.Scalef(0.5f + p(rng), 0.5f + p(rng), 0.5f + p(rng));
-  for (GLenum m : {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR, GL_EMISSION}) {
-    const GLfloat c[] = {p(rng), p(rng), p(rng), 1};
-    gl.Materialfv(GL_FRONT, m, c);
-  }
-  gl.Materialf(GL_FRONT, GL_SHININESS, 128 * p(rng));
-  const int n = 1 + static_cast<int>(rng() % 4);
-  for (int i = 0; i < n; ++i) {
-    const GLenum L = GL_LIGHT0 + i;
-    const char* skip = std::getenv("STABILITY_SKIP_LIGHT");
-    if (!skip || std::atoi(skip) != i) gl.Enable(L);
-    const GLfloat pos[] = {3 * u(rng), 3 * u(rng), 3 * u(rng), (rng() % 2) ? 1.0f : 0.0f};
-    gl.Lightfv(L, GL_POSITION, pos);
-    for (GLenum m : {GL_AMBIENT, GL_DIFFUSE, GL_SPECULAR}) {
-      const GLfloat c[] = {p(rng), p(rng), p(rng), 1};
-      gl.Lightfv(L, m, c);
-    }
-    if (rng() % 3 == 0) {
-      const GLfloat d[] = {u(rng), u(rng), u(rng)};
-      gl.Lightfv(L, GL_SPOT_DIRECTION, d);
-      { const float cut = 90 * p(rng); gl.Lightf(L, GL_SPOT_CUTOFF, std::getenv("STABILITY_CUT") ? std::atof(std::getenv("STABILITY_CUT")) : cut); }
-      { const float e = 128 * p(rng); gl.Lightf(L, GL_SPOT_EXPONENT, std::getenv("STABILITY_EXP0") ? 0.0f : e); }
-    }
-    if (rng() % 3 == 0) {
-      gl.Lightf(L, GL_CONSTANT_ATTENUATION, 0.2f + p(rng));
-      gl.Lightf(L, GL_LINEAR_ATTENUATION, p(rng));
-      gl.Lightf(L, GL_QUADRATIC_ATTENUATION, p(rng));
-    }
-  }
-}
+constexpr double kPreciseBound = 1e-6;  // the promise of Precision::Precise (context.h)
 
 struct Measured {
-  double glffErr = 0, mesaErr = 0;
+  double glffErr = 0, mesaErr = 0, preciseErr = 0, fastErr = 0;
   int nonFinite = 0, bitDiffs = 0, compared = 0;
   int undefined = 0;  // channels whose exact value is not a number (0/0, inf*0)
 };
 
-Measured measure(const Case& cs) {
-  RenderSettings rs;
-  rs.width = static_cast<int>(cs.vertices.size());
-  rs.height = 1;
-  rs.depthBits = 0;
-  rs.floatBuffer = true;
-  const Image mesa = renderMesa(rs, [&](MesaGL& gl) {
-    cs.mesaSetup(gl);
-    drawPoints(gl, cs.vertices);
-  });
-  glff::Context* state = nullptr;
-  glff::ContextConfig cfg;
-  cfg.depthBits = 0;
-  glff::Context ctx(cfg);
-  ctx.setFramebuffer(rs.width, 1, glff::ColorStorage::Float);
-  cs.glffSetup(ctx);
-  state = &ctx;
-  std::vector<ExactColors> exact;
-  for (const ExactVertex& v : cs.vertices) exact.push_back(exactLighting(state->impl(), v));
-  drawPoints(ctx, cs.vertices);
-  ctx.Finish();
-  if (std::getenv("STABILITY_DUMP") && cs.name == std::getenv("STABILITY_DUMP")) std::printf("%s\n", ctx.to_string().c_str());
-  std::vector<float> ours(static_cast<size_t>(rs.width) * 4);
-  ctx.readRGBAFloat(ours.data(), true);
+Measured measure(const StiffCase& cs, bool verbose) {
+  const Image mesa = renderStiffMesa(cs);
+  const Image ours = renderStiffGlff(cs, Precision::Mesa);
+  const Image precise = renderStiffGlff(cs, Precision::Precise);
+  const Image fast = renderStiffGlff(cs, Precision::Fast);
+  const std::vector<ExactColors> exact = exactStiffColors(cs);
   Measured m;
   for (size_t k = 0; k < cs.vertices.size(); ++k) {
     for (int c = 0; c < 4; ++c) {
-      const float g = ours[k * 4 + c], r = mesa.rgbaF[k * 4 + c];
-      m.nonFinite += !std::isfinite(g) + !std::isfinite(r);
+      const size_t i = k * 4 + c;
+      const float g = ours.rgbaF[i], r = mesa.rgbaF[i], p = precise.rgbaF[i], f = fast.rgbaF[i];
+      for (float x : {g, r, p, f}) m.nonFinite += !std::isfinite(x);
       const bool differs = std::memcmp(&g, &r, sizeof g) != 0;
       m.bitDiffs += differs;
-      if ((differs || std::getenv("STABILITY_ALL")) && std::getenv("STABILITY_VERBOSE"))
-        std::printf("  %s: vertex %zu channel %d glff %.9g Mesa %.9g exact %.9g\n", cs.name.c_str(), k, c, g, r,
-                    exact[k].front[c]);
       ++m.compared;
-      const double e = exact[k].front[c];
+      // The float framebuffer holds the colour sum: primary plus separate specular, each clamped.
+      const double e = exact[k].front[c] + (c < 3 ? exact[k].frontSecondary[c] : 0.0);
+      if (verbose)
+        std::printf("  %s: vertex %zu channel %d glff %.9g Mesa %.9g precise %.9g fast %.9g exact %.9g\n",
+                    cs.name.c_str(), k, c, g, r, p, f, e);
       if (!std::isfinite(e)) {  // the exact value is undefined (0/0): nothing to measure
         ++m.undefined;
         continue;
       }
       m.glffErr = std::max(m.glffErr, std::fabs(g - e));
       m.mesaErr = std::max(m.mesaErr, std::fabs(r - e));
+      m.preciseErr = std::max(m.preciseErr, std::fabs(p - e));
+      m.fastErr = std::max(m.fastErr, std::fabs(f - e));
     }
   }
   return m;
@@ -289,47 +63,54 @@ Measured measure(const Case& cs) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool markdown = argc > 1 && std::string(argv[1]) == "--markdown";
-  std::vector<Case> all = cases();
-  // Random states: 16 vertices each, random positions and normals (colour material off).
-  for (uint32_t seed = 1; seed <= 60; ++seed) {
-    std::mt19937 rng(seed * 7919u);
-    std::uniform_real_distribution<double> u(-2, 2);
-    std::vector<ExactVertex> vs;
-    for (int i = 0; i < 16; ++i) vs.push_back({{u(rng), u(rng), u(rng), 1}, {u(rng), u(rng), u(rng)}, {1, 1, 1, 1}});
-    all.push_back({"random state " + std::to_string(seed), [seed](MesaGL& gl) { randomState(gl, seed); },
-                   [seed](glff::Context& gl) { randomState(gl, seed); }, vs});
+  bool markdown = false, verbose = false;
+  for (int i = 1; i < argc; ++i) {
+    markdown |= std::string(argv[i]) == "--markdown";
+    verbose |= std::string(argv[i]) == "--verbose";
   }
   int failures = 0, nonFinite = 0;
-  double worstRandomGlff = 0, worstRandomMesa = 0;
-  int randomBitDiffs = 0, randomCompared = 0;
-  if (markdown) std::printf("| case | glff max error | Mesa max error | glff = Mesa bits |\n| --- | --- | --- | --- |\n");
-  for (const Case& cs : all) {
-    const Measured m = measure(cs);
+  Measured worst;  // over the random states
+  if (markdown)
+    std::printf("| case | glff (mesa) max error | Mesa max error | glff = Mesa bits | precise | fast |\n"
+                "| --- | --- | --- | --- | --- | --- |\n");
+  int randomStates = 0;
+  for (const StiffCase& cs : stiffCases()) {
+    const Measured m = measure(cs, verbose);
     nonFinite += m.nonFinite;
-    const bool random = cs.name.rfind("random", 0) == 0;
-    if (random) {
-      worstRandomGlff = std::max(worstRandomGlff, m.glffErr);
-      worstRandomMesa = std::max(worstRandomMesa, m.mesaErr);
-      randomBitDiffs += m.bitDiffs;
-      randomCompared += m.compared;
+    const bool preciseOk = m.preciseErr <= kPreciseBound;
+    if (cs.random) {
+      ++randomStates;
+      worst.glffErr = std::max(worst.glffErr, m.glffErr);
+      worst.mesaErr = std::max(worst.mesaErr, m.mesaErr);
+      worst.preciseErr = std::max(worst.preciseErr, m.preciseErr);
+      worst.fastErr = std::max(worst.fastErr, m.fastErr);
+      worst.bitDiffs += m.bitDiffs;
+      worst.compared += m.compared;
     } else if (markdown) {
       std::string note = m.undefined ? " (" + std::to_string(m.undefined) + " channels undefined)" : "";
-      std::printf("| %s%s | %.3g | %.3g | %d/%d |\n", cs.name.c_str(), note.c_str(), m.glffErr, m.mesaErr,
-                  m.compared - m.bitDiffs, m.compared);
+      std::printf("| %s%s | %.3g | %.3g | %d/%d | %.3g | %.3g |\n", cs.name.c_str(), note.c_str(), m.glffErr,
+                  m.mesaErr, m.compared - m.bitDiffs, m.compared, m.preciseErr, m.fastErr);
     } else {
-      std::printf("%-52s glff %.3g  Mesa %.3g  identical %d/%d%s\n", cs.name.c_str(), m.glffErr, m.mesaErr,
-                  m.compared - m.bitDiffs, m.compared, m.nonFinite ? "  NON-FINITE" : "");
+      std::printf("%-52s glff %.3g  Mesa %.3g  identical %d/%d  precise %.3g  fast %.3g%s%s\n", cs.name.c_str(),
+                  m.glffErr, m.mesaErr, m.compared - m.bitDiffs, m.compared, m.preciseErr, m.fastErr,
+                  m.nonFinite ? "  NON-FINITE" : "", preciseOk ? "" : "  PRECISE ABOVE 1e-6");
     }
-    if (m.bitDiffs || m.nonFinite) ++failures;
+    if (m.bitDiffs || m.nonFinite || !preciseOk) {
+      ++failures;
+      if (cs.random)
+        std::printf("%s: %d channels differ from Mesa, %d non-finite, precise error %.3g\n", cs.name.c_str(),
+                    m.bitDiffs, m.nonFinite, m.preciseErr);
+    }
   }
   if (markdown)
-    std::printf("| 60 random states (16 vertices each), worst | %.3g | %.3g | %d/%d |\n", worstRandomGlff,
-                worstRandomMesa, randomCompared - randomBitDiffs, randomCompared);
+    std::printf("| %d random states (16 vertices each), worst | %.3g | %.3g | %d/%d | %.3g | %.3g |\n", randomStates,
+                worst.glffErr, worst.mesaErr, worst.compared - worst.bitDiffs, worst.compared, worst.preciseErr,
+                worst.fastErr);
   else
-    std::printf("%-52s glff %.3g  Mesa %.3g  identical %d/%d\n", "60 random states, worst", worstRandomGlff,
-                worstRandomMesa, randomCompared - randomBitDiffs, randomCompared);
-  std::printf("%zu passed, %d failed\n", all.size() - failures, failures);
+    std::printf("%-52s glff %.3g  Mesa %.3g  identical %d/%d  precise %.3g  fast %.3g\n", "random states, worst",
+                worst.glffErr, worst.mesaErr, worst.compared - worst.bitDiffs, worst.compared, worst.preciseErr,
+                worst.fastErr);
+  std::printf("%d cases, %d failed\n", static_cast<int>(stiffCases().size()), failures);
   if (nonFinite) std::printf("non-finite values in a framebuffer: %d\n", nonFinite);
   return failures ? 1 : 0;
 }

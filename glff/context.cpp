@@ -2,6 +2,7 @@
 #include <glff/context.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <mutex>
 #include <set>
 #include <sstream>
@@ -88,10 +89,42 @@ void warnUnimplemented(const char* name) {
   warnOnce(std::string(name) + " is not implemented; it records GL_INVALID_OPERATION");
 }
 
+const char* precisionName(Precision p) {
+  switch (p) {
+    case Precision::Precise: return "precise";
+    case Precision::Fast: return "fast";
+    default: return "mesa";
+  }
+}
+
+bool parsePrecision(const char* name, Precision& out) {
+  for (Precision p : {Precision::Mesa, Precision::Precise, Precision::Fast})
+    if (name && std::string(name) == precisionName(p)) {
+      out = p;
+      return true;
+    }
+  return false;
+}
+
+namespace {
+
+Precision resolvePrecision(Precision p) {
+  if (p != Precision::Default) return p;
+  const char* env = std::getenv("GLFF_PRECISION");
+  if (!env) return Precision::Mesa;
+  Precision chosen;
+  if (parsePrecision(env, chosen)) return chosen;
+  warnOnce(std::string("GLFF_PRECISION=") + env + " is not mesa, precise or fast; using mesa");
+  return Precision::Mesa;
+}
+
+}  // namespace
+
 Context::Context(const ContextConfig& config) : impl_(std::make_unique<ContextImpl>()) {
   ContextImpl& c = *impl_;
   c.owner = this;
   c.config = config;
+  c.config.precision = resolvePrecision(config.precision);
   // GL 1.5 table 6.10: light 0 is white; the others are black.
   c.lighting.lights[0].diffuse = {1, 1, 1, 1};
   c.lighting.lights[0].specular = {1, 1, 1, 1};
@@ -121,6 +154,8 @@ void Context::setFramebuffer(int width, int height, ColorStorage storage) {
     c.viewportInitialised = true;
   }
 }
+
+Precision Context::precision() const { return impl_->config.precision; }
 
 int Context::width() const { return impl_->fb.width; }
 int Context::height() const { return impl_->fb.height; }

@@ -21,6 +21,8 @@
 
 namespace glff {
 
+struct VertexOutputs;  // pipeline.h
+
 // Most GL calls are errors between glBegin and glEnd (GL 1.5 section 2.6.3).
 #define GLFF_OUTSIDE_BEGIN_END(c)          \
   do {                                     \
@@ -94,6 +96,10 @@ struct ContextImpl {
   ContextConfig config;
   bool viewportInitialised = false;
   std::function<void()> onFlush;
+  // An observer of the vertex stage (the accuracy report, the teaching tool): called in every draw
+  // after lighting and the colour clamp, with the draw's vertices and their results. Unset, it
+  // costs one test per draw.
+  std::function<void(const ContextImpl&, const VertexBatch&, const VertexOutputs&)> onVertices;
 
   // The flush macros (vbo_exec.h): every call that changes state which drawing reads flushes
   // first, as Mesa's FLUSH_VERTICES does; the queries of current values, as FLUSH_CURRENT; the

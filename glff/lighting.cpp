@@ -16,6 +16,10 @@
 #include <bit>
 #include <cmath>
 
+#include <glm/glm.hpp>
+#include <glm/gtc/type_ptr.hpp>
+#include <immintrin.h>
+
 #include "mesa_rules.h"
 #include "pipeline.h"
 
@@ -82,18 +86,53 @@ struct FfvpTemps {
 // max(x, 0) as NIR fmax: NaN gives 0.
 inline float max0(float x) { return x > 0.0f ? x : 0.0f; }
 
+// The arithmetic the kernel is built with. MesaMath is llvmpipe's (the default precision mode).
+// FastMath (Precision::Fast) keeps Mesa's log2 but takes 2^f from a cubic (relative error under
+// 8e-5), and normalises the half vector and the eye vector with the CPU's reciprocal square root
+// estimate and one Newton step; the light vector, whose dot products decide the spot cone and the
+// lit side, stays exact.
+struct MesaMath {
+  template <bool Fma>
+  static float pow(float x, float y) { return mesa::powT<Fma>(x, y); }
+  static float rsq(float x) { return mesa::rsq(x); }
+  static float rsqHalf(float x) { return mesa::rsq(x); }
+};
+
+struct FastMath {
+  template <bool Fma>
+  static float pow(float x, float y) {
+    if (std::fabs(x) < 1.17549435e-38f) return 0.0f;
+    float t = mesa::log2ApproxT<Fma>(x) * y;
+    t = t < -126.0f ? -126.0f : (t > 127.0f ? 127.0f : t);
+    if (t != t) return t;
+    const float ip = std::floor(t), f = t - ip;
+    const float p = ((0.0779072226f * f + 0.226233534f) * f + 0.695776742f) * f + 0.999927886f;
+    return p * std::bit_cast<float>(static_cast<uint32_t>(static_cast<int>(ip) + 127) << 23);
+  }
+  static float rsq(float x) { return mesa::rsq(x); }
+  static float rsqHalf(float x) {
+#if defined(__SSE__)
+    const float a = std::fabs(x);
+    const float y = _mm_cvtss_f32(_mm_rsqrt_ss(_mm_set_ss(a)));
+    return y * (1.5f - 0.5f * a * y * y);
+#else
+    return mesa::rsq(x);
+#endif
+  }
+};
+
 // The LIT instruction (ptn_lit): (1, max(d.x,0), d.x <= 0 ? 0 : pow(max(d.y,0), clamp(d.w)), 1).
-template <bool Fma>
+template <bool Fma, class M = MesaMath>
 inline float litSpecular(float nL, float nH, float shininess) {
   if (0.0f >= nL) return 0.0f;
   // prog_to_nir's LIT clamps the exponent as fmax(fmin(w, 128), -128); llvmpipe's min and max are
   // x86's minps/maxps, which give the second operand when the first is NaN: a NaN shininess is 128.
   float s = shininess < 128.0f ? shininess : 128.0f;
   s = s > -128.0f ? s : -128.0f;
-  return mesa::powT<Fma>(max0(nH), s);
+  return M::template pow<Fma>(max0(nH), s);
 }
 
-template <bool Fma, class K>
+template <bool Fma, class K, class M = MesaMath>
 [[gnu::always_inline]] inline void lightKernel(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
   const K k(ds.key);
   const size_t n = in.size();
@@ -148,7 +187,7 @@ template <bool Fma, class K>
     // The normalised eye vector for a local viewer, once per vertex.
     float eyeHat[3] = {0, 0, 0};
     if (k.localViewer && !k.shininessZero) {
-      const float s = mesa::rsq(mesa::dp3(V, V));
+      const float s = M::rsqHalf(mesa::dp3(V, V));
       for (int c = 0; c < 3; ++c) eyeHat[c] = V[c] * s;
     }
 
@@ -177,7 +216,7 @@ template <bool Fma, class K>
       if (L.positional) {
         for (int c = 0; c < 3; ++c) VP[c] = L.P[c] - V[c];
         d2 = mesa::dp3(VP, VP);
-        rs = mesa::rsq(d2);
+        rs = M::rsq(d2);
         for (float& c : VP) c *= rs;
         if (k.backQuirk) {
           if (eyeTemp < 0) eyeTemp = T.reserve();
@@ -197,7 +236,7 @@ template <bool Fma, class K>
         const float negVP[3] = {-VP[0], -VP[1], -VP[2]};
         const float spot = mesa::dp3(negVP, L.spotDir);
         const float inside = L.cosCutoff < spot ? 1.0f : 0.0f;  // strict, as nir_slt
-        const float spotPow = mesa::powT<Fma>(std::fabs(spot), L.spotExponent);
+        const float spotPow = M::template pow<Fma>(std::fabs(spot), L.spotExponent);
         spotAtt = inside * spotPow;
         att = spotAtt;
         hasAtt = true;
@@ -233,7 +272,7 @@ template <bool Fma, class K>
       if (!k.shininessZero) {
         if (k.localViewer) {
           for (int c = 0; c < 3; ++c) H[c] = VP[c] - eyeHat[c];
-          const float s = mesa::rsq(mesa::dp3(H, H));
+          const float s = M::rsqHalf(mesa::dp3(H, H));
           for (float& c : H) c *= s;
           if (k.backQuirk) {
             if (eyeHatTemp < 0) {  // get_eye_position_normalized, the first time
@@ -251,7 +290,7 @@ template <bool Fma, class K>
           H[0] = VP[0];
           H[1] = VP[1];
           H[2] = VP[2] + 1.0f;
-          const float s = mesa::rsq(mesa::dp3(H, H));
+          const float s = M::rsqHalf(mesa::dp3(H, H));
           for (float& c : H) c *= s;
           if (k.backQuirk) {
             tHalf = T.get();
@@ -299,7 +338,7 @@ template <bool Fma, class K>
           const float shin = k.shininessZero ? dx : shininess;
           lx = att;
           ly = max0(dx) * att;
-          lz = litSpecular<Fma>(dx, dy, shin) * att;
+          lz = litSpecular<Fma, M>(dx, dy, shin) * att;
           for (int c = 0; c < 3; ++c) col[f][c] = mesa::mad(lx, amb[c], col[f][c]);
         } else {
           if (k.shininessZero) {
@@ -308,7 +347,7 @@ template <bool Fma, class K>
             lz = 0.0f < dx ? 1.0f : 0.0f;
           } else {
             ly = max0(dx);
-            lz = litSpecular<Fma>(dx, dy, shininess);
+            lz = litSpecular<Fma, M>(dx, dy, shininess);
           }
           for (int c = 0; c < 3; ++c) col[f][c] = amb[c] + col[f][c];
         }
@@ -342,42 +381,130 @@ template <bool Fma, class K>
 using Kernel = void (*)(const DerivedState&, const VertexBatch&, VertexOutputs&);
 
 // Each kernel twice: with llvmpipe's fused multiply-adds in pow (compiled for FMA) and without.
-template <class K>
+template <class K, class M>
 #if defined(__x86_64__) || defined(__i386__)
 [[gnu::target("fma")]]
 #endif
 void lightKernelFma(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
-  lightKernel<true, K>(ds, in, out);
+  lightKernel<true, K, M>(ds, in, out);
 }
 
-template <class K>
+template <class K, class M>
 void lightKernelNoFma(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
-  lightKernel<false, K>(ds, in, out);
+  lightKernel<false, K, M>(ds, in, out);
 }
 
 template <int Bits>
 using KeyFor = StaticKey<(Bits & 1) != 0, (Bits & 2) != 0, (Bits & 4) != 0, (Bits & 8) != 0, (Bits & 16) != 0>;
 
-template <int... I>
+template <class M, int... I>
 constexpr std::array<std::array<Kernel, sizeof...(I)>, 2> kernelTable(std::integer_sequence<int, I...>) {
-  return {{{&lightKernelNoFma<KeyFor<I>>...}, {&lightKernelFma<KeyFor<I>>...}}};
+  return {{{&lightKernelNoFma<KeyFor<I>, M>...}, {&lightKernelFma<KeyFor<I>, M>...}}};
 }
 
-constexpr auto kKernels = kernelTable(std::make_integer_sequence<int, 32>{});
+constexpr auto kKernels = kernelTable<MesaMath>(std::make_integer_sequence<int, 32>{});
+constexpr auto kFastKernels = kernelTable<FastMath>(std::make_integer_sequence<int, 32>{});
+
+// --- Precision::Precise: the GL 1.5 equation (section 2.14.1) in double, in eye space ---
+// (Written apart from conformance/exact_lighting.cpp on purpose: that evaluator is the oracle this
+// mode is tested against, and must not share its code.)
+
+using glm::dvec3;
+
+dvec3 unit(const dvec3& v) {
+  const double l = glm::length(v);
+  return l > 0 ? v / l : dvec3(0);
+}
+
+void lightVerticesPrecise(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
+  const Lighting& L = *ds.lighting;
+  const glm::dmat4 M = glm::dmat4(glm::make_mat4(ds.eyeFromObject->m));
+  // n' = n M^-1 for the row normal: the inverse transpose of the upper 3x3 on the column normal.
+  const glm::dmat3 normalFromObject = glm::transpose(glm::inverse(glm::dmat3(M)));
+  const glm::dmat3 inv = glm::inverse(glm::dmat3(M));
+  // GL_RESCALE_NORMAL: 1 / |third row of M^-1| (section 2.11.3).
+  const double rescale = 1.0 / glm::length(dvec3(inv[0][2], inv[1][2], inv[2][2]));
+  const auto& tracked = ds.key.tracked;
+  const auto& varyingMat = ds.key.varyingMat;
+  const int faces = ds.key.twoSide ? 2 : 1;
+  for (size_t v = 0; v < in.size(); ++v) {
+    const glm::dvec4 e = M * glm::dvec4(in.x[v], in.y[v], in.z[v], in.w[v]);
+    const dvec3 V = dvec3(e) / e.w;
+    dvec3 n = normalFromObject * dvec3(in.nx[v], in.ny[v], in.nz[v]);
+    if (L.normalize) n = unit(n);
+    else if (L.rescaleNormal) n *= rescale;
+    const double vc[4] = {in.r[v], in.g[v], in.b[v], in.a[v]};
+    for (int f = 0; f < faces; ++f) {
+      const Material& mat = L.material[f];
+      const unsigned pv = tracked[f] | varyingMat[f];
+      // A property of this vertex: the vertex colour where colour material tracks it, else its
+      // glMaterial between vertices, else the state.
+      auto prop = [&](int p, int c) -> double {
+        if (tracked[f] & (1u << p)) return vc[c];
+        if (varyingMat[f] & (1u << p)) return in.mat[2 * p + f][c][v];
+        return mat.property(p)[c];
+      };
+      const double shininess = (pv & kMatShininess) ? in.mat[8 + f][0][v] : mat.shininess;
+      const dvec3 N = f ? -n : n;
+      double primary[3], secondary[3] = {0, 0, 0};
+      for (int c = 0; c < 3; ++c) primary[c] = prop(3, c) + prop(0, c) * L.model.ambient[c];
+      for (const LightSource& l : L.lights) {
+        if (!l.enabled) continue;
+        const dvec3 P(l.eyePosition[0], l.eyePosition[1], l.eyePosition[2]);
+        dvec3 VP;
+        double att = 1;
+        if (l.eyePosition[3] != 0) {
+          const dvec3 d = P / static_cast<double>(l.eyePosition[3]) - V;
+          const double dist = glm::length(d);
+          VP = unit(d);
+          att = 1.0 / (l.constantAttenuation + l.linearAttenuation * dist + l.quadraticAttenuation * dist * dist);
+        } else {
+          VP = unit(P);
+        }
+        double spot = 1;
+        if (l.spotCutoff != 180.0f) {
+          const double c = -glm::dot(VP, unit(dvec3(l.spotDirection[0], l.spotDirection[1], l.spotDirection[2])));
+          spot = c >= std::cos(l.spotCutoff * M_PI / 180.0) ? std::pow(std::max(c, 0.0), double(l.spotExponent)) : 0.0;
+        }
+        const double nl = glm::dot(N, VP);
+        const dvec3 eye = L.model.localViewer ? unit(-V) : dvec3(0, 0, 1);
+        const dvec3 h = unit(VP + eye);
+        const double spec = nl > 0 ? std::pow(std::max(glm::dot(N, h), 0.0), shininess) : 0.0;
+        for (int c = 0; c < 3; ++c) {
+          const double a = prop(0, c) * l.ambient[c];
+          const double d = std::max(nl, 0.0) * prop(1, c) * l.diffuse[c];
+          const double s = spec * prop(2, c) * l.specular[c];
+          primary[c] += att * spot * (a + d);
+          (ds.key.separateSpecular ? secondary[c] : primary[c]) += att * spot * s;
+        }
+      }
+      auto& prim = out.color[f ? kBackPrimary : kFrontPrimary];
+      for (int c = 0; c < 3; ++c) prim[c][v] = static_cast<float>(primary[c]);
+      prim[3][v] = static_cast<float>(prop(1, 3));
+      if (ds.key.separateSpecular) {
+        auto& sec = out.color[f ? kBackSecondary : kFrontSecondary];
+        for (int c = 0; c < 3; ++c) sec[c][v] = static_cast<float>(secondary[c]);
+        sec[3][v] = 1.0f;
+      }
+    }
+  }
+}
 
 }  // namespace
 
 void lightVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
-  if (ds.key.backProductQuirk) return lightVerticesGeneral(ds, in, out);
+  if (ds.precision == Precision::Precise) return lightVerticesPrecise(ds, in, out);
+  if (ds.key.backProductQuirk) return lightVerticesGeneral(ds, in, out);  // Mesa's quirk in fast mode too
   const RuntimeKey k(ds.key);
   const int bits = (k.twoSide ? 1 : 0) | (k.separate ? 2 : 0) | (k.localViewer ? 4 : 0) |
                    (k.shininessZero ? 8 : 0) | (k.perVertexMaterial ? 16 : 0);
-  kKernels[mesa::hostHasFma() ? 1 : 0][bits](ds, in, out);
+  const auto& table = ds.precision == Precision::Fast ? kFastKernels : kKernels;
+  table[mesa::hostHasFma() ? 1 : 0][bits](ds, in, out);
 }
 
 void lightVerticesGeneral(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
-  if (mesa::hostHasFma()) lightKernelFma<RuntimeKey>(ds, in, out);
-  else lightKernelNoFma<RuntimeKey>(ds, in, out);
+  if (mesa::hostHasFma()) lightKernelFma<RuntimeKey, MesaMath>(ds, in, out);
+  else lightKernelNoFma<RuntimeKey, MesaMath>(ds, in, out);
 }
 
 void clampColors(const DerivedState& ds, VertexOutputs& out, size_t n) {

@@ -138,6 +138,7 @@ extern "C" {
 GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribList, OSMesaContext) {
   GLenum format = GL_RGBA;
   int depthBits = 0, stencilBits = 0;
+  glff::Precision precision = glff::Precision::Default;
   if (!attribList) return nullptr;
   for (int i = 0; attribList[i]; i += 2) {
     const int v = attribList[i + 1];
@@ -168,6 +169,12 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribList,
       case OSMESA_CONTEXT_MINOR_VERSION:
         if (v < 0) return nullptr;
         break;
+      case OSMESA_GLFF_PRECISION:
+        if (v == OSMESA_GLFF_PRECISION_MESA) precision = glff::Precision::Mesa;
+        else if (v == OSMESA_GLFF_PRECISION_PRECISE) precision = glff::Precision::Precise;
+        else if (v == OSMESA_GLFF_PRECISION_FAST) precision = glff::Precision::Fast;
+        else return nullptr;
+        break;
       default:
         std::fprintf(stderr, "Bad attribute in OSMesaCreateContextAttribs()\n");
         return nullptr;
@@ -181,6 +188,7 @@ GLAPI OSMesaContext GLAPIENTRY OSMesaCreateContextAttribs(const int* attribList,
   else if (depthBits >= 16) config.depthBits = 16;
   else config.depthBits = 0;
   config.stencilBits = stencilBits > 0 ? 8 : 0;
+  config.precision = precision;
   auto* c = new osmesa_context;
   c->gl = std::make_unique<glff::Context>(config);
   c->format = format;

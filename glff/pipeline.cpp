@@ -502,6 +502,7 @@ void drawBatch(ContextImpl& ctx) {
     std::memcpy(out.color[kFrontPrimary][3].data(), batch.a.data(), n * sizeof(float));
   }
   clampColors(ds, out, n);
+  if (ctx.onVertices) ctx.onVertices(ctx, batch, out);
   if (ds.fogSource != FogSource::None) fogCoordinates(ds, batch, out);
   viewportAndClipMask(ds, out, n);
 

@@ -64,6 +64,7 @@ void validate(ContextImpl& ctx, DerivedState& out) {
   const Matrix mvp = multiply(proj, mv);
   std::memcpy(out.mvp, mvp.m, sizeof out.mvp);
   out.eyeFromObject = &mv;
+  out.lighting = &ctx.lighting;
   viewportTransform(ctx, out);
 
   const Fog& fog = ctx.fog;
@@ -79,6 +80,7 @@ void validate(ContextImpl& ctx, DerivedState& out) {
   // llvmpipe_update_derived builds the setup key before draw_vbo turns on flush-to-zero.
   out.setupOffsetUnits = mesa::offsetUnits(ctx.polygon.offsetUnits, ctx.fb.depthBits);
 
+  out.precision = ctx.config.precision;
   const Lighting& L = ctx.lighting;
   LightingKey& key = out.key;
   key = LightingKey{};
@@ -123,6 +125,11 @@ void validate(ContextImpl& ctx, DerivedState& out) {
     return (key.varyingMat[f] & kMatShininess) != 0 || L.material[f].shininess != 0.0f;
   };
   key.shininessZero = !activeShininess(0) && (!key.twoSide || !activeShininess(1));
+  // Fast mode leaves out the back faces' lighting where culling hides every back face (after the
+  // choice above, which two-sided lighting changes for the front face too).
+  if (out.precision == Precision::Fast && key.twoSide && ctx.polygon.cullEnabled && ctx.polygon.cullFace != GL_FRONT)
+    key.twoSide = false;
+  key.backProductQuirk = key.backProductQuirk && key.twoSide;
 
   // STATE_NORMAL_SCALE (light.c update_modelview_scale).
   out.normalScale = modelViewInvScale(mv, key.eyeSpace);

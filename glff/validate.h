@@ -56,6 +56,7 @@ struct LightDerived {
 enum class FogSource { None, EyePlaneAbs, EyePlane, EyeRadial, Attribute };
 
 struct DerivedState {
+  Precision precision = Precision::Mesa;  // the context's (never Default)
   LightingKey key;
   std::array<LightDerived, kMaxLights> lights;
   // e_cm + a_cs*a_cm per face, alpha = the face's diffuse alpha (STATE_LIGHTMODEL_SCENECOLOR).
@@ -69,6 +70,7 @@ struct DerivedState {
 
   float mvp[16] = {};        // clipFromObject, column-major (ctx->_ModelProjectMatrix)
   const Matrix* eyeFromObject = nullptr;
+  const Lighting* lighting = nullptr;  // the state the precise lighting kernel reads whole
 
   // Window transform in gallium coordinates (y down): xw = fma(x_ndc, scale, translate).
   float vpScale[3] = {}, vpTranslate[3] = {};

@@ -55,3 +55,10 @@ if(GLFF_BUILD_CONFORMANCE)
   add_test(NAME fuzz_scene_parser COMMAND fuzz_scene_driver 20000 1 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scene-corpus/ex1.scene
     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scene-corpus/seed0.scene)
 endif()
+
+# The precision modes: chosen by ContextConfig, OSMESA_GLFF_PRECISION and GLFF_PRECISION. Linked to
+# the drop-in library alone, which carries both the C++ API and the OSMesa C API.
+add_executable(precision_test precision_test.cpp)
+target_include_directories(precision_test PRIVATE ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(precision_test PRIVATE glff_osmesa glff_options GTest::gtest_main)
+gtest_discover_tests(precision_test DISCOVERY_TIMEOUT 60)

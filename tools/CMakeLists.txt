@@ -11,3 +11,13 @@ target_link_libraries(glff-bench PRIVATE glff_conformance)
 
 add_executable(glff-explain glff-explain.cpp)
 target_link_libraries(glff-explain PRIVATE glff_conformance)
+
+# Error against run time per precision mode (./run accuracy writes docs/accuracy.md from it).
+add_executable(glff-accuracy glff-accuracy.cpp)
+target_link_libraries(glff-accuracy PRIVATE glff_conformance nlohmann_json::nlohmann_json)
+if(GLFF_BUILD_TESTS)
+  # The report's measuring tool runs end to end on one scene and one stiff case (the plots need
+  # matplotlib, which only ./run accuracy installs).
+  add_test(NAME accuracy_tool_smoke COMMAND glff-accuracy --repeat 1 --only 01-lambert --json
+    ${CMAKE_BINARY_DIR}/accuracy-smoke.json ${CMAKE_SOURCE_DIR}/conformance/scenes)
+endif()

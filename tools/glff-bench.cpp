@@ -36,8 +36,7 @@ int main(int argc, char** argv) {
     } else if (a == "--size" && i + 1 < argc) {
       if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2) return 2;
     } else if (fs::is_directory(a)) {
-      for (const auto& e : fs::recursive_directory_iterator(a))
-        if (e.path().extension() == ".scene") files.push_back(e.path().string());
+      for (const std::string& f : sceneFiles(a)) files.push_back(f);
     } else if (fs::exists(a)) {
       files.push_back(a);
     } else {
@@ -52,16 +51,10 @@ int main(int argc, char** argv) {
   std::vector<double> renderRatios, totalRatios;
   for (const std::string& f : files) {
     glff::scene::Scene scene;
-    std::vector<glff::scene::Diagnostic> diags;
-    if (!glff::scene::loadScene(f, scene, diags)) {
-      for (const auto& d : diags) std::fprintf(stderr, "%s\n", d.to_string().c_str());
-      return 2;
-    }
-    RenderSettings rs;
-    rs.width = width ? width : scene.header.width;
-    rs.height = height ? height : scene.header.height;
-    rs.depthBits = scene.header.depthBits;
-    rs.floatBuffer = scene.header.floatBuffer;
+    if (!loadSceneOrReport(f, scene)) return 2;
+    RenderSettings rs = settingsOf(scene.header);
+    if (width) rs.width = width;
+    if (height) rs.height = height;
     std::vector<double> mr, mt, gr, gt;
     for (int i = 0; i < repeat; ++i) {
       const Image m = renderMesa(rs, [&](MesaGL& gl) { glff::scene::replay(scene, gl); });

@@ -197,11 +197,7 @@ Result runScene(const Job& job, const Options& opt, const std::map<std::string, 
   r.header = scene.header;
   r.title = scene.header.title;
   r.tags = scene.header.tags;
-  RenderSettings rs;
-  rs.width = scene.header.width;
-  rs.height = scene.header.height;
-  rs.depthBits = scene.header.depthBits;
-  rs.floatBuffer = scene.header.floatBuffer;
+  const RenderSettings rs = settingsOf(scene.header);
   Image mesa, ours;
   std::vector<double> mr, mt, gr, gt;
   for (int i = 0; i < opt.repeat; ++i) {

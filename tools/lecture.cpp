@@ -53,12 +53,7 @@ int main(int argc, char** argv) {
   const uint8_t clear[4] = {26, 26, 38, 255};
   for (const auto& [variant, file] : kVariants) {
     glff::scene::Scene scene;
-    std::vector<glff::scene::Diagnostic> diags;
-    if (!glff::scene::loadScene(scenes + "/" + file, scene, diags)) {
-      for (const auto& d : diags) std::fprintf(stderr, "%s\n", d.to_string().c_str());
-      if (diags.empty()) std::fprintf(stderr, "glff-lecture: cannot read %s/%s\n", scenes.c_str(), file);
-      return 2;
-    }
+    if (!loadSceneOrReport(scenes + "/" + file, scene)) return 2;
     const Image mesa = renderMesa(rs, [&](MesaGL& gl) { glff::scene::replay(scene, gl); });
     const Image ours = renderGlff(rs, [&](glff::Context& gl) { glff::scene::replay(scene, gl); });
     const DiffStats d = compare(mesa, ours, clear);

@@ -46,6 +46,13 @@ extern "C" {
 #define OSMESA_CONTEXT_MAJOR_VERSION 0x36
 #define OSMESA_CONTEXT_MINOR_VERSION 0x37
 
+/* glff's own attribute for OSMesaCreateContextAttribs: the vertex stage's arithmetic (see
+ * glff::Precision). Mesa's OSMesa rejects it. */
+#define OSMESA_GLFF_PRECISION 0x7f00
+#define OSMESA_GLFF_PRECISION_MESA 1
+#define OSMESA_GLFF_PRECISION_PRECISE 2
+#define OSMESA_GLFF_PRECISION_FAST 3
+
 typedef struct osmesa_context *OSMesaContext;
 typedef void (*OSMESAproc)();
 

@@ -19,10 +19,28 @@ namespace glff {
 // Float keeps the unclamped fragment colour, as a GL_FLOAT OSMesa buffer does.
 enum class ColorStorage { Unorm8, Float };
 
+// The arithmetic of the vertex stage (transform and lighting).
+//   Mesa:    llvmpipe's own, bit for bit (the default).
+//   Precise: the GL 1.5 lighting equation in double (eye space, correctly rounded sqrt and pow,
+//            no reciprocal-square-root estimates), rounded to float once at the end: within 1e-6 of
+//            an exact evaluation. Mesa's quirks (its shininess-0 specular, its strict spot test)
+//            are not reproduced.
+//   Fast:    cheaper approximations (a lower-degree pow, an estimated reciprocal square root with
+//            one Newton step, no back-face lighting where culling hides every back face), within
+//            1/255 of Mesa on every scene of the corpus.
+//   Default: GLFF_PRECISION from the environment (mesa, precise, fast), else Mesa.
+enum class Precision { Default, Mesa, Precise, Fast };
+
 struct ContextConfig {
   int depthBits = 24;   // 0, 16 or 24 (OSMesa never gives 32-bit float depth)
   int stencilBits = 0;  // recorded only; there is no stencil test yet
+  Precision precision = Precision::Default;
 };
+
+// The name of a precision mode ("mesa", "precise", "fast"), and the mode a name gives (false for
+// an unknown name).
+const char* precisionName(Precision p);
+bool parsePrecision(const char* name, Precision& out);
 
 struct ContextImpl;
 
@@ -58,6 +76,8 @@ class Context {
   std::string to_string() const;
 
   ContextImpl& impl() { return *impl_; }
+  // The precision mode this context runs (never Default).
+  Precision precision() const;
 
 #define GLFF_ENTRY(ret, name, params, args) ret name params;
 #include <glff/gl_entry_points.def>
