@@ -28,6 +28,11 @@ add_executable(vbo_osmesa_check vbo_osmesa_check.cpp)
 target_link_libraries(vbo_osmesa_check PRIVATE glff PkgConfig::OSMESA glff_options)
 add_test(NAME vbo_vs_osmesa COMMAND vbo_osmesa_check)
 
+# The draw module's vbuf stage: polygon stipple reaching the unfilled primitives it still holds.
+add_executable(vbuf_osmesa_check vbuf_osmesa_check.cpp)
+target_link_libraries(vbuf_osmesa_check PRIVATE glff PkgConfig::OSMESA glff_options)
+add_test(NAME vbuf_vs_osmesa COMMAND vbuf_osmesa_check)
+
 # The drop-in's OSMesa semantics against Mesa's, both loaded with dlopen in one process.
 add_executable(osmesa_api_test osmesa_api_test.cpp)
 target_include_directories(osmesa_api_test PRIVATE ${CMAKE_SOURCE_DIR}/include)
@@ -67,3 +72,7 @@ add_test(NAME api_differential COMMAND differential_test 300 1)
 add_executable(precision_corpus_test precision_corpus_test.cpp)
 target_link_libraries(precision_corpus_test PRIVATE glff_conformance)
 add_test(NAME precision_fast_corpus COMMAND precision_corpus_test ${GLFF_SCENE_DIR})
+# Sequences the 10 000-seed sweep once found differing (a list's glVertex outside glBegin left in the
+# immediate-mode buffer under a list's node), kept as regressions.
+add_test(NAME api_differential_seed_2067 COMMAND differential_test 1 2067)
+add_test(NAME api_differential_seed_7257 COMMAND differential_test 1 7257)

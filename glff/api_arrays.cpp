@@ -216,6 +216,7 @@ bool drawSource(ContextImpl& c, DrawSource& s) {
 // An array draw goes to the pipeline as one primitive of its own, after FLUSH_FOR_DRAW has drawn and
 // emptied the immediate-mode buffer; its enabled arrays are what varies per vertex.
 void beginArrayDraw(ContextImpl& c, GLenum mode, bool indexed) {
+  startOwnDraw(c);
   c.batch.prims.push_back(Primitive{mode, c.batch.size(), 0, indexed});
 }
 
@@ -309,7 +310,12 @@ void drawIndexed(ContextImpl& c, GLenum mode, GLsizei count, GLenum type, const 
   if (tooMany(count)) return;
   warnPrimitiveRestart(c);
   beginArrayDraw(c, mode, true);
-  for (GLsizei k = 0; k < count; ++k) emitVertex(c, s, elementIndex(type, indices, k));
+  c.batch.element.resize(c.batch.size());
+  for (GLsizei k = 0; k < count; ++k) {
+    const int64_t e = elementIndex(type, indices, k);
+    emitVertex(c, s, e);
+    c.batch.element.push_back(static_cast<uint32_t>(e));
+  }
   endArrayDraw(c, s);
 }
 

@@ -27,6 +27,7 @@ void interpolate(ClipVertex& out, const ClipVertex& base, const ClipVertex& othe
     for (int c = 0; c < 4; ++c) out.color[s][c] = base.color[s][c] + t * (other.color[s][c] - base.color[s][c]);
   out.fog = base.fog + t * (other.fog - base.fog);
   out.mask = 0;
+  out.id = kNewClipVertex;
   const float oow = 1.0f / out.clip[3];
   for (int i = 0; i < 3; ++i) out.win[i] = ((out.clip[i] * oow) * w.scale[i]) + w.translate[i];
   out.win[3] = oow;

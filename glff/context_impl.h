@@ -86,6 +86,9 @@ struct ContextImpl {
   // The vertices of the draw being built or drawn: the immediate-mode buffer, or an array draw's
   // or a display-list node's vertices while they are drawn.
   VertexBatch batch;
+  // Vertices that glVertex put in the immediate-mode buffer outside glBegin/glEnd, held aside
+  // while an array draw or a list's node uses the batch (startOwnDraw).
+  VertexBatch strays;
   // What varies per vertex in the batch (VertexAttribBit): the immediate-mode format, an array
   // draw's enabled arrays, a node's stored attributes. Mesa's programs read the others as
   // constants (ctx->VertexProgram._VaryingInputs).
@@ -113,8 +116,13 @@ struct ContextImpl {
   std::string to_string() const;
 };
 
-// Draws `batch` as it stands (array draws and display-list nodes, after FLUSH_FOR_DRAW has emptied
-// the immediate-mode buffer), `attribs` varying per vertex, and empties it.
+// An array draw or a list's node, after FLUSH_FOR_DRAW: Mesa draws them from their own buffers, so
+// vertices glVertex left in the immediate-mode buffer outside glBegin/glEnd (which FLUSH_FOR_DRAW
+// keeps unless a primitive is pending) stay there, unseen, for the buffer's next flush. They are
+// set aside until drawNow, which then puts them back.
+void startOwnDraw(ContextImpl& c);
+// Draws `batch` as it stands (an array draw or a display-list node after startOwnDraw), `attribs`
+// varying per vertex, and empties it.
 void drawNow(ContextImpl& c, unsigned attribs);
 
 // A setter's common shape: Mesa returns early when the value does not change, and flushes pending

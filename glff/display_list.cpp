@@ -246,6 +246,7 @@ struct ListCompiler {
       loopback(x, n);
       return;
     }
+    startOwnDraw(c);
     VertexBatch& b = c.batch;
     const Current& cur = c.current;
     for (uint32_t i : n.indices) {

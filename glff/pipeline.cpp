@@ -20,6 +20,7 @@
 // A fragment's colour is computed in the rasterizers (interpolation of the clamped vertex colours
 // that lightVertices produced, or the constant current colour), shaded by shadeFragment and
 // converted in writeFragment.
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -58,7 +59,8 @@ class Assembler {
   // pipeline stages keep from one triangle to the next starts again.
   void flushDrawModule() {
     offsetChosen_ = false;
-    flushUnfilled(rs_);
+    vbufFlush(rs_);
+    vbufReopen_ = false;
     stippleBound_ = false;
   }
 
@@ -150,9 +152,9 @@ class Assembler {
   float offsetFactor_ = 0.0f, offsetUnits_ = 0.0f;
   // Polygon stipple and unfilled polygons: draw_pipe_pstipple.c binds its stipple shader at a draw's
   // first filled triangle and restores the user's at the flush, and llvmpipe sets up what the vbuf
-  // stage buffered when that stage flushes, at each change of primitive type (draw_pipe_vbuf.c),
-  // with the shader bound then. So the run of unfilled edges or vertices just before that triangle
-  // is stippled too, and every one after it; until it comes they wait in unfilled_.
+  // stage buffered when that stage flushes (draw_pipe_vbuf.c), with the shader bound then. So the
+  // unfilled edges or vertices still in that buffer when the triangle comes are stippled too, and
+  // every one after it; until it comes they wait in unfilled_, as they wait in the vbuf stage.
   RasterState rsStippled_;
   bool stippleBound_ = false;
   struct UnfilledPrim {
@@ -160,6 +162,24 @@ class Assembler {
     ClipVertex a, b;
   };
   std::vector<UnfilledPrim> unfilled_;
+  // The vbuf stage's buffer while lines and points wait: it flushes at a change between lines and
+  // points (vbuf_first_line, vbuf_first_point), and when a primitive would overflow it (check_space:
+  // 2 vertices and 2 indices for a line, 1 for a point, against vbufMaxVertices and
+  // LP_MAX_VBUF_INDEXES); after such a flush the next primitive flushes again, because the flush
+  // resets the stage's entry points to the first_* ones. A vertex takes a slot once per buffer: the
+  // same id (ClipVertex::id) is the same vertex_header.
+  static constexpr int kVbufMaxIndices = 1020;  // LP_MAX_VBUF_INDEXES (lp_setup_vbuf.c)
+  int vbufVertices_ = 0, vbufIndices_ = 0;
+  bool vbufReopen_ = false;
+  std::vector<uint64_t> vbufEmitted_;
+  // Vertex ids: the run's serial and the vertex's slot in the run (its element's slot in vsplit's
+  // vertex cache for indexed draws), or a new id for each copy a stage makes (dup_vert).
+  uint64_t runSerial_ = 0, copySerial_ = 0;
+  std::vector<uint32_t> cacheSlot_;  // per batch vertex of the current indexed run
+  uint64_t newVertexId() { return (1ull << 63) | copySerial_++; }
+  uint64_t vertexId(uint32_t i) const {
+    return (runSerial_ << 32) | (indexed_ && !cacheSlot_.empty() ? cacheSlot_[i] : i);
+  }
 
   void rasterUnfilled(const RasterState& rs, const UnfilledPrim& u) {
     if (u.line) rasterLine(rs, u.a, u.b);
@@ -169,17 +189,66 @@ class Assembler {
     for (const UnfilledPrim& u : unfilled_) rasterUnfilled(rs, u);
     unfilled_.clear();
   }
+  void vbufFlush(const RasterState& rs) {
+    flushUnfilled(rs);
+    vbufVertices_ = vbufIndices_ = 0;
+    vbufEmitted_.clear();  // draw_reset_vertex_ids
+  }
+  void vbufEmit(const ClipVertex& v) {
+    if (std::find(vbufEmitted_.begin(), vbufEmitted_.end(), v.id) != vbufEmitted_.end()) return;
+    vbufEmitted_.push_back(v.id);
+    ++vbufVertices_;
+  }
   void emitUnfilled(bool line, const ClipVertex& a, const ClipVertex& b) {
     const UnfilledPrim u{line, a, b};
     if (!rs_.polyStipple || stippleBound_) return rasterUnfilled(stippleBound_ ? rsStippled_ : rs_, u);
-    if (!unfilled_.empty() && unfilled_.back().line != line) flushUnfilled(rs_);
+    if (vbufReopen_ || (!unfilled_.empty() && unfilled_.back().line != line)) vbufFlush(rs_);
+    vbufReopen_ = false;
+    const int nr = line ? 2 : 1;
+    if (vbufVertices_ + nr > rs_.vbufMaxVertices || vbufIndices_ + nr > kVbufMaxIndices) {
+      vbufFlush(rs_);
+      vbufReopen_ = true;
+    }
+    vbufIndices_ += nr;
+    vbufEmit(a);
+    if (line) vbufEmit(b);
     unfilled_.push_back(u);
   }
   // A filled triangle reaches the pstipple stage.
   void bindStipple() {
     if (!rs_.polyStipple || stippleBound_) return;
     stippleBound_ = true;
-    flushUnfilled(rsStippled_);
+    vbufFlush(rsStippled_);
+    vbufReopen_ = false;
+  }
+
+  // The vertex each element of an indexed run becomes (draw_pt_vsplit_tmp.h). A whole primitive
+  // of at most a segment whose elements span no more values than it has elements is fetched
+  // directly (vsplit_primitive): one vertex per element value. Otherwise vsplit's cache
+  // (vsplit_add_cache) maps elements to vertices through 256 direct-mapped entries, so an element
+  // shares the earlier vertex only while no other element has displaced it.
+  void fillCacheSlots(uint32_t b, uint32_t n) {
+    cacheSlot_.assign(in_.size(), 0);
+    uint32_t lo = ~0u, hi = 0;
+    for (uint32_t k = 0; k < n; ++k) {
+      lo = std::min(lo, in_.element[index(b, k)]);
+      hi = std::max(hi, in_.element[index(b, k)]);
+    }
+    if (!remap_ && n <= kVsplitSegment && hi - lo <= n - 1) {
+      for (uint32_t k = 0; k < n; ++k) cacheSlot_[index(b, k)] = in_.element[index(b, k)] - lo;
+      return;
+    }
+    uint32_t fetches[256], slots[256] = {}, next = 0;
+    std::fill(std::begin(fetches), std::end(fetches), ~0u);
+    for (uint32_t k = 0; k < n; ++k) {
+      const uint32_t i = index(b, k);
+      const uint32_t e = in_.element[i], h = e % 256;
+      if (fetches[h] != e) {
+        fetches[h] = e;
+        slots[h] = next++;
+      }
+      cacheSlot_[i] = slots[h];
+    }
   }
 
   uint32_t index(uint32_t base, uint32_t i) const { return remap_ ? remap_[base + i] : base + i; }
@@ -200,6 +269,7 @@ class Assembler {
     v.fog = out_.fog.empty() ? 0.0f : out_.fog[i];
     v.mask = out_.mask[i];
     v.edgeflag = in_.edge[i];
+    v.id = vertexId(i);
   }
 
   // One primitive run: the direct path (lp_setup_vbuf.c) or the draw pipeline
@@ -208,6 +278,11 @@ class Assembler {
     // Unfilled polygons, polygon stipple, and offset or two-sided colour done by the draw module send
     // every triangle through the draw pipeline (draw_need_pipeline).
     if (mode >= GL_TRIANGLES) pipeline |= rs_.trianglePipeline;
+    // Each run is a new vertex buffer of the draw module; only the vbuf model reads the ids.
+    ++runSerial_;
+    cacheSlot_.clear();
+    if (rs_.polyStipple && rs_.unfilled && !stippleBound_ && indexed_ && in_.element.size() == in_.size())
+      fillCacheSlots(b, n);
     // Edge flags of each decomposed triangle (bit i: edge v_i -> v_i+1 is a polygon edge), as
     // draw_decompose_tmp.h sets them; only unfilled polygons read them.
     // Which of them reset the line-stipple counter: every triangle of the three triangle modes, the
@@ -288,6 +363,8 @@ class Assembler {
     ClipVertex poly[kMaxClipVertices];
     uint8_t polyEdges[kMaxClipVertices];
     const int n = clipTriangle(v[0], v[1], v[2], orMask, window_, poly, edges, polyEdges);
+    for (int i = 0; i < n; ++i)
+      if (poly[i].id == kNewClipVertex) poly[i].id = newVertexId();
     // The clipped polygon is emitted as a fan whose last vertex is poly[0]; flat shading copies
     // the original provoking vertex's colours to it. Fan triangle i keeps the polygon edge
     // poly[i-1] -> poly[i]; only the first has poly[0] -> poly[1], only the last poly[n-1] -> poly[0].
@@ -332,11 +409,14 @@ class Assembler {
     ClipVertex p = prov;
     // twoside: back-facing by the float determinant (det * sign < 0, sign -1 for CCW fronts;
     // zero counts as front), the back colours replace the front ones.
-    if (rs_.drawTwoSide && det * (rs_.frontCcw ? -1.0f : 1.0f) < 0.0f)
+    // Each stage that changes a vertex works on a copy (dup_vert), a new vertex for the vbuf stage.
+    if (rs_.drawTwoSide && det * (rs_.frontCcw ? -1.0f : 1.0f) < 0.0f) {
       for (ClipVertex* x : {&v[0], &v[1], &v[2], &p}) {
         std::memcpy(x->color[kFrontPrimary], x->color[kBackPrimary], sizeof x->color[0]);
         std::memcpy(x->color[kFrontSecondary], x->color[kBackSecondary], sizeof x->color[0]);
       }
+      for (ClipVertex& x : v) x.id = newVertexId();
+    }
     // offset (draw_pipe_offset.c): its first triangle after a flush picks the factor and units for
     // all that follow, by that triangle's polygon mode and the enable for it, zero when off; every
     // triangle then has its z moved by the offset and saturated, even by a zero offset.
@@ -350,11 +430,20 @@ class Assembler {
         offsetChosen_ = true;
       }
       const float z = mesa::drawDepthOffset(a.win, b.win, c.win, det, offsetFactor_, offsetUnits_);
-      for (ClipVertex& x : v) x.win[2] = mesa::saturate(x.win[2] + z);
+      for (ClipVertex& x : v) {
+        x.win[2] = mesa::saturate(x.win[2] + z);
+        x.id = newVertexId();
+      }
     }
-    // flatshade: every vertex takes the provoking vertex's colours (after twoside).
-    if (rs_.drawFlatshade && rs_.flat)
-      for (ClipVertex& x : v) std::memcpy(x.color, p.color, sizeof x.color);
+    // flatshade: every vertex takes the provoking vertex's colours (after twoside). The stage runs
+    // whenever it is in the pipeline, smooth shading too, and copies the two vertices that are not
+    // the provoking one (flatshade_tri_2).
+    if (rs_.drawFlatshade) {
+      if (rs_.flat)
+        for (ClipVertex& x : v) std::memcpy(x.color, p.color, sizeof x.color);
+      v[0].id = newVertexId();
+      v[1].id = newVertexId();
+    }
     if (!rs_.unfilled) {
       bindStipple();
       resetStipple();  // stipple_reset_tri
@@ -417,9 +506,15 @@ class Assembler {
       intLength = up < 2147483648.0f ? static_cast<int>(up) : INT32_MIN;
     }
     auto segment = [&](float t0, float t1) {
-      ClipVertex s = a, e = b;
-      if (t0 > 0.0f) screenInterp(s, t0, a, b);
-      if (t1 < 1.0f) screenInterp(e, t1, a, b);
+      ClipVertex s = a, e = b;  // emit_segment: a copy (dup_vert) for an end that moved
+      if (t0 > 0.0f) {
+        screenInterp(s, t0, a, b);
+        s.id = newVertexId();
+      }
+      if (t1 < 1.0f) {
+        screenInterp(e, t1, a, b);
+        e.id = newVertexId();
+      }
       emit(s, e);
     };
     const unsigned factor = rs_.lineStippleFactor;

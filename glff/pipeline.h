@@ -31,7 +31,12 @@ struct ClipVertex {
   float fog;       // fog coordinate, interpolated perspective-correctly whatever the shade model
   uint32_t mask;
   uint8_t edgeflag;  // glEdgeFlag: may an unfilled polygon draw the edge that starts here
+  // Which vertex of the draw module this is, for the vbuf stage's vertex sharing (the Assembler in
+  // pipeline.cpp): the same id is the same vertex_header; kNewClipVertex marks one the clipper made.
+  uint64_t id;
 };
+
+constexpr uint64_t kNewClipVertex = ~0ull;
 
 struct RasterState;  // raster.h
 

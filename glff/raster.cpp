@@ -82,6 +82,13 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
   rs.drawFlatshade = rs.unfilled || rs.lineStipple || lineSmooth;  // validate_pipeline's precalc_flat
   // st's line_rectangular: smooth lines measure the stipple along the line, not the larger axis.
   rs.lineRectangular = lineSmooth;
+  // llvmpipe's vertex_info (lp_state_derived.c compute_vertex_info): the position and every
+  // fragment shader input, four floats each, and the back colours for two-sided lighting. Unlit
+  // without a colour array the fragment program reads the colour as a constant (no COL0).
+  // Texture coordinates will join here when textures do.
+  const int slots = 1 + (rs.constantColor ? 0 : 1) + (ds.colorSum ? 1 : 0) + (ds.fogSource != FogSource::None ? 1 : 0) +
+                    (twoSided ? (ds.colorSum ? 2 : 1) : 0);
+  rs.vbufMaxVertices = 4096 / (16 * slots);
   rs.trianglePipeline = rs.drawStages && (rs.unfilled || rs.polyStipple || ctx.polygon.anyOffset() || rs.drawTwoSide);
 
   rs.fog = ds.fogSource != FogSource::None;

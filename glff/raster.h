@@ -41,6 +41,9 @@ struct RasterState {
   bool trianglePipeline = false;
   bool drawTwoSide = false;    // the twoside stage, by the float determinant (draw_pipe_twoside.c)
   bool drawFlatshade = false;  // the flatshade stage (validate_pipeline's precalc_flat)
+  // The vertices the draw module's vbuf stage holds before it hands them to llvmpipe's setup
+  // (draw_pipe_vbuf.c vbuf_alloc_vertices): LP_MAX_VBUF_SIZE bytes over the vertex size.
+  int vbufMaxVertices = 0;
   // Polygon stipple: rows in gallium order (st inverts them for the Y_0_TOP buffer), bit 31 the
   // leftmost pixel of each 32; draw's pstipple stage kills the other fragments of filled polygons.
   bool polyStipple = false;

@@ -257,6 +257,9 @@ struct VertexBatch {
   std::vector<float> sr, sg, sb;     // secondary colour
   std::vector<float> fog;            // fog coordinate (glFogCoord)
   std::vector<uint8_t> edge;         // edge flag
+  // The array element of each vertex of an indexed array draw (glDrawElements), which the draw
+  // module's vertex cache shares vertices by (pipeline.cpp); empty for other draws.
+  std::vector<uint32_t> element;
   // Per-vertex material attributes (glMaterial between vertices), for the material bits of
   // ContextImpl::perVertexAttribs; [attribute][component][vertex].
   std::array<std::array<std::vector<float>, 4>, kMaterialAttribs> mat;

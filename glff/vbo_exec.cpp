@@ -436,9 +436,17 @@ void flushForDraw(ContextImpl& c) {
 
 void vboDraw(ContextImpl& c) { vtxFlush(c); }
 
+void startOwnDraw(ContextImpl& c) {
+  if (c.batch.size()) std::swap(c.batch, c.strays);
+}
+
 void drawNow(ContextImpl& c, unsigned attribs) {
   c.perVertexAttribs = attribs;
   drawBatch(c);
+  if (c.strays.size()) {
+    std::swap(c.batch, c.strays);
+    c.strays.clear();
+  }
 }
 
 }  // namespace glff
