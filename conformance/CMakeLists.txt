@@ -1,4 +1,10 @@
 # The conformance side: the only part of glff that links Mesa's OSMesa.
+
+# Under the sanitizers (./run sanitize) each case of the large *_osmesa_check programs takes ten
+# times as long: they run a sample of every fifth case there, all of them in ./run test.
+if(CMAKE_CXX_FLAGS MATCHES "sanitize")
+  set(GLFF_CHECK_SAMPLE --every 5)
+endif()
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
 # OpenImageIO through pkg-config: its Debian CMake package names /usr/include/opencv4, which
@@ -21,17 +27,17 @@ add_test(NAME matrix_vs_osmesa COMMAND matrix_osmesa_check 3000 1)
 # Client arrays, glGet* and glReadPixels against Mesa: images, errors, queries, read-backs.
 add_executable(arrays_osmesa_check arrays_osmesa_check.cpp)
 target_link_libraries(arrays_osmesa_check PRIVATE glff PkgConfig::OSMESA glff_options)
-add_test(NAME arrays_vs_osmesa COMMAND arrays_osmesa_check)
+add_test(NAME arrays_vs_osmesa COMMAND arrays_osmesa_check ${GLFF_CHECK_SAMPLE})
 
 # Mesa's vbo module (immediate mode, colour material, list materials, glPopAttrib, back products).
 add_executable(vbo_osmesa_check vbo_osmesa_check.cpp)
 target_link_libraries(vbo_osmesa_check PRIVATE glff PkgConfig::OSMESA glff_options)
-add_test(NAME vbo_vs_osmesa COMMAND vbo_osmesa_check)
+add_test(NAME vbo_vs_osmesa COMMAND vbo_osmesa_check ${GLFF_CHECK_SAMPLE})
 
 # The draw module's vbuf stage: polygon stipple reaching the unfilled primitives it still holds.
 add_executable(vbuf_osmesa_check vbuf_osmesa_check.cpp)
 target_link_libraries(vbuf_osmesa_check PRIVATE glff PkgConfig::OSMESA glff_options)
-add_test(NAME vbuf_vs_osmesa COMMAND vbuf_osmesa_check)
+add_test(NAME vbuf_vs_osmesa COMMAND vbuf_osmesa_check ${GLFF_CHECK_SAMPLE})
 
 # The drop-in's OSMesa semantics against Mesa's, both loaded with dlopen in one process.
 add_executable(osmesa_api_test osmesa_api_test.cpp)

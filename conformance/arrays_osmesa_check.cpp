@@ -180,9 +180,9 @@ std::map<GLenum, std::string> enumNames() {
 
 int main(int argc, char** argv) {
   Runner R;
+  R.options(argc, argv);
   const char* untrackedOut = nullptr;
   for (int i = 1; i < argc; ++i) {
-    if (!std::strcmp(argv[i], "-v")) R.verbose = true;
     if (!std::strcmp(argv[i], "--untracked") && i + 1 < argc) untrackedOut = argv[++i];
   }
   const Setup s8{64, 64, false, 24}, sf{64, 64, true, 24};

@@ -11,6 +11,7 @@
 #include <algorithm>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <string>
 #include <vector>
@@ -111,9 +112,19 @@ struct Rec {
 struct Runner {
   int passed = 0, failed = 0;
   bool verbose = false;
+  int every = 1, index = 0;  // run only every `every`-th case (the sanitizer build's sample)
+
+  // The programs' common options: -v prints every case, --every K runs every K-th.
+  void options(int argc, char** argv) {
+    for (int i = 1; i < argc; ++i) {
+      if (!std::strcmp(argv[i], "-v")) verbose = true;
+      if (!std::strcmp(argv[i], "--every") && i + 1 < argc) every = std::max(1, std::atoi(argv[++i]));
+    }
+  }
 
   template <class F>
   void run(const std::string& name, const Setup& s, F body) {
+    if (index++ % every != 0) return;
     Log mesa, glff;
     {
       OSMesaContext ctx = OSMesaCreateContextExt(OSMESA_RGBA, s.depthBits, 0, 0, nullptr);

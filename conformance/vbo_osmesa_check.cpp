@@ -306,8 +306,7 @@ void backProductCase(GL& gl, Rec<GL>& r, int cmMode, int face, bool positional, 
 
 int main(int argc, char** argv) {
   Runner R;
-  for (int i = 1; i < argc; ++i)
-    if (!std::strcmp(argv[i], "-v")) R.verbose = true;
+  R.options(argc, argv);
   const Setup s8{64, 64, false, 24}, sf{64, 64, true, 24};
 
   // 1: 5 modes x 3 faces x 5 paths x 5 moments x colour array on/off x one/two-sided.

@@ -5,7 +5,7 @@
 // stage copies each triangle's first two; twoside, offset, the clipper and line stipple copy too;
 // glDrawElements shares through vsplit's vertex cache). The cases go around every threshold, then
 // random draws mix them.
-//   vbuf_osmesa_check [-v]
+//   vbuf_osmesa_check [-v] [--every K]   (--every K: only every K-th case, for the sanitizer build)
 #include <random>
 
 #include "osmesa_check.h"
@@ -171,8 +171,7 @@ std::string describe(const Options& o) {
 
 int main(int argc, char** argv) {
   Runner R;
-  for (int i = 1; i < argc; ++i)
-    if (!std::strcmp(argv[i], "-v")) R.verbose = true;
+  R.options(argc, argv);
   const Setup s{kW, kH, false, 24};
   auto run = [&](const Options& o) { R.run(describe(o), s, [&](auto& gl, auto&) { vbufCase(gl, o); }); };
 
