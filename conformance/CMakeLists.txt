@@ -6,7 +6,7 @@ if(CMAKE_CXX_FLAGS MATCHES "sanitize")
   set(GLFF_CHECK_SAMPLE --every 5)
 endif()
 find_package(PkgConfig REQUIRED)
-pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET osmesa)
+pkg_check_modules(OSMESA REQUIRED IMPORTED_TARGET GLOBAL osmesa)
 # OpenImageIO through pkg-config: its Debian CMake package names /usr/include/opencv4, which
 # exists only with libopencv-dev.
 pkg_check_modules(OIIO REQUIRED IMPORTED_TARGET OpenImageIO)

@@ -8,6 +8,13 @@ target_link_libraries(glff-diff PRIVATE glff_conformance nlohmann_json::nlohmann
 
 add_executable(glff-bench glff-bench.cpp)
 target_link_libraries(glff-bench PRIVATE glff_conformance)
+# The tiny whole-process workload, once against Mesa and once against the drop-in.
+add_executable(glff-tiny-mesa tiny.c)
+target_link_libraries(glff-tiny-mesa PRIVATE PkgConfig::OSMESA m)
+add_executable(glff-tiny-glff tiny.c)
+target_include_directories(glff-tiny-glff PRIVATE ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(glff-tiny-glff PRIVATE glff_osmesa m)
+add_dependencies(glff-bench glff-tiny-mesa glff-tiny-glff)
 
 add_executable(glff-explain glff-explain.cpp)
 target_link_libraries(glff-explain PRIVATE glff_conformance)

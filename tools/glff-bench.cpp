@@ -1,8 +1,15 @@
-// glff-bench: glff and Mesa's OSMesa side by side in one process, the same scene files, each
-// rendered N times per backend (alternating, so machine noise hits both); prints the median render
-// time (GL calls to glFinish), the median total (context creation to teardown) and their ratios.
+// glff-bench: glff and Mesa's OSMesa side by side in one process, each workload rendered N times
+// per backend (alternating, so machine noise hits both); prints medians and their ratios.
 //
-//   glff-bench [--repeat N] [--size WxH] SCENE.scene|DIR ...
+//   glff-bench [--repeat N] [--size WxH] SCENE.scene|DIR ...   scene files: the median render time
+//                                    (GL calls to glFinish) and total (context creation to teardown)
+//   glff-bench --workloads [--repeat N] [--tiny-dir DIR]        the workloads of docs/performance.md:
+//     heavy-arrays     640 k lit triangles, 8 positional lights, 1024x768, glDrawElements
+//     heavy-immediate  the same, glNormal3fv/glVertex3fv per vertex
+//     warm-frames      a lit 20 k-triangle sphere from arrays, 512x512, 100 frames in one context:
+//                      the first frame and the median of the others
+//     tiny-process     glff-tiny-mesa and glff-tiny-glff (tools/tiny.c) as whole processes: wall
+//                      time and peak memory
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -10,9 +17,18 @@
 #include <string>
 #include <vector>
 
+#include <fcntl.h>
+#include <spawn.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <chrono>
+
 #include "backends.h"
 #include "scene.h"
 #include "scene_replay.h"
+#include "workloads.h"
 
 namespace fs = std::filesystem;
 using namespace glff::conformance;
@@ -24,14 +40,133 @@ double median(std::vector<double> v) {
   return v[v.size() / 2];
 }
 
+void row(const char* name, double mesa, double glff, const char* unit = "ms") {
+  std::printf("%-44s %10.2f %10.2f %8.2fx  (%s, Mesa / glff)\n", name, mesa, glff, mesa / glff, unit);
+}
+
+template <class GL>
+void heavy(GL& gl, const glff::bench::Mesh& m, bool immediate) {
+  glff::bench::litState(gl, 1024, 768, 8);
+  glff::bench::drawMesh(gl, m, immediate);
+}
+
+// Frames of one context: the first, then the median of the rest (each ends with glFinish).
+template <class GL>
+void frames(GL& gl, const glff::bench::Mesh& m, int n, double& first, double& rest) {
+  std::vector<double> t;
+  for (int f = 0; f < n; ++f) {
+    const auto t0 = std::chrono::steady_clock::now();
+    glff::bench::litState(gl, 512, 512, 8);
+    gl.Rotatef(3.6f * f, 0, 1, 0);
+    glff::bench::drawMesh(gl, m, false);
+    gl.Finish();
+    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+  }
+  first = t[0];
+  rest = median(std::vector<double>(t.begin() + 1, t.end()));
+}
+
+// A child process: its wall time (ms) and the peak resident memory (MB) it prints (VmHWM, its own
+// after exec; rusage would count this process's pages for a forked child).
+bool runChild(const std::string& exe, double& ms, double& mb) {
+  std::fflush(nullptr);
+  int fds[2];
+  if (pipe(fds) != 0) return false;
+  posix_spawn_file_actions_t actions;
+  posix_spawn_file_actions_init(&actions);
+  posix_spawn_file_actions_adddup2(&actions, fds[1], STDOUT_FILENO);
+  posix_spawn_file_actions_addclose(&actions, fds[0]);
+  char* const args[] = {const_cast<char*>(exe.c_str()), nullptr};
+  const auto t0 = std::chrono::steady_clock::now();
+  pid_t pid = 0;
+  const int err = posix_spawn(&pid, exe.c_str(), &actions, nullptr, args, environ);
+  posix_spawn_file_actions_destroy(&actions);
+  close(fds[1]);
+  if (err != 0) {
+    close(fds[0]);
+    return false;
+  }
+  std::string out;
+  char buf[256];
+  for (ssize_t r; (r = read(fds[0], buf, sizeof buf)) > 0;) out.append(buf, static_cast<size_t>(r));
+  close(fds[0]);
+  int status = 0;
+  if (waitpid(pid, &status, 0) != pid || !WIFEXITED(status) || WEXITSTATUS(status) != 0) return false;
+  ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+  unsigned sum = 0;
+  long kb = 0;
+  if (std::sscanf(out.c_str(), "%x %ld", &sum, &kb) != 2) return false;
+  mb = kb / 1024.0;
+  return true;
+}
+
+int workloads(int repeat, const std::string& tinyDir) {
+  std::printf("reference: %s; medians of %d runs\n", mesaDescription().c_str(), repeat);
+  std::printf("%-44s %10s %10s %9s\n", "workload", "Mesa", "glff", "ratio");
+  const glff::bench::Mesh big = glff::bench::sphereMesh(400, 800);
+  RenderSettings rs;
+  rs.width = 1024;
+  rs.height = 768;
+  for (bool immediate : {false, true}) {
+    std::vector<double> m, g;
+    for (int i = 0; i < repeat; ++i) {
+      m.push_back(renderMesa(rs, [&](MesaGL& gl) { heavy(gl, big, immediate); }).renderMs);
+      g.push_back(renderGlff(rs, [&](glff::Context& gl) { heavy(gl, big, immediate); }).renderMs);
+    }
+    row(immediate ? "heavy-immediate (640 k triangles, 8 lights)" : "heavy-arrays (640 k triangles, 8 lights)",
+        median(m), median(g));
+  }
+  {
+    const glff::bench::Mesh model = glff::bench::sphereMesh(100, 100);
+    rs.width = rs.height = 512;
+    std::vector<double> mf, mr, gf, gr;
+    for (int i = 0; i < std::max(1, repeat / 2); ++i) {
+      double first = 0, rest = 0;
+      renderMesa(rs, [&](MesaGL& gl) { frames(gl, model, 100, first, rest); });
+      mf.push_back(first);
+      mr.push_back(rest);
+      renderGlff(rs, [&](glff::Context& gl) { frames(gl, model, 100, first, rest); });
+      gf.push_back(first);
+      gr.push_back(rest);
+    }
+    row("warm-frames, first frame (20 k triangles)", median(mf), median(gf));
+    row("warm-frames, each later frame", median(mr), median(gr));
+  }
+  std::vector<double> mt, gt, mm, gm;
+  for (int i = 0; i < repeat; ++i) {
+    double ms = 0, mb = 0;
+    if (!runChild(tinyDir + "/glff-tiny-mesa", ms, mb)) {
+      std::fprintf(stderr, "glff-bench: cannot run %s/glff-tiny-mesa (--tiny-dir)\n", tinyDir.c_str());
+      return 2;
+    }
+    mt.push_back(ms);
+    mm.push_back(mb);
+    if (!runChild(tinyDir + "/glff-tiny-glff", ms, mb)) {
+      std::fprintf(stderr, "glff-bench: cannot run %s/glff-tiny-glff (--tiny-dir)\n", tinyDir.c_str());
+      return 2;
+    }
+    gt.push_back(ms);
+    gm.push_back(mb);
+  }
+  row("tiny-process, wall time", median(mt), median(gt));
+  row("tiny-process, peak memory", median(mm), median(gm), "MB");
+  return 0;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   int repeat = 7, width = 0, height = 0;
+  bool runWorkloads = false;
+  std::string tinyDir = fs::path(argv[0]).parent_path().string();
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
-    if (a == "--repeat" && i + 1 < argc) {
+    if (a == "--workloads") {
+      runWorkloads = true;
+    } else if (a == "--tiny-dir" && i + 1 < argc) {
+      tinyDir = argv[++i];
+    } else if (a == "--repeat" && i + 1 < argc) {
       repeat = std::max(1, std::atoi(argv[++i]));
     } else if (a == "--size" && i + 1 < argc) {
       if (std::sscanf(argv[++i], "%dx%d", &width, &height) != 2) return 2;
@@ -40,10 +175,11 @@ int main(int argc, char** argv) {
     } else if (fs::exists(a)) {
       files.push_back(a);
     } else {
-      std::fprintf(stderr, "usage: glff-bench [--repeat N] [--size WxH] SCENE.scene|DIR ...\n");
+      std::fprintf(stderr, "usage: glff-bench [--repeat N] [--size WxH] SCENE.scene|DIR ... | glff-bench --workloads\n");
       return 2;
     }
   }
+  if (runWorkloads) return workloads(repeat, tinyDir.empty() ? "." : tinyDir);
   std::sort(files.begin(), files.end());
   std::printf("reference: %s; medians of %d runs\n", mesaDescription().c_str(), repeat);
   std::printf("%-56s %10s %10s %7s %10s %10s %7s\n", "scene", "Mesa ms", "glff ms", "ratio", "Mesa tot", "glff tot",
