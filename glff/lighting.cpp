@@ -93,14 +93,14 @@ inline float max0(float x) { return x > 0.0f ? x : 0.0f; }
 // lit side, stays exact.
 struct MesaMath {
   template <bool Fma>
-  static float pow(float x, float y) { return mesa::powT<Fma>(x, y); }
+  [[gnu::always_inline]] static float pow(float x, float y) { return mesa::powT<Fma>(x, y); }
   static float rsq(float x) { return mesa::rsq(x); }
   static float rsqHalf(float x) { return mesa::rsq(x); }
 };
 
 struct FastMath {
   template <bool Fma>
-  static float pow(float x, float y) {
+  [[gnu::always_inline]] static float pow(float x, float y) {
     if (std::fabs(x) < 1.17549435e-38f) return 0.0f;
     float t = mesa::log2ApproxT<Fma>(x) * y;
     t = t < -126.0f ? -126.0f : (t > 127.0f ? 127.0f : t);
@@ -123,7 +123,7 @@ struct FastMath {
 
 // The LIT instruction (ptn_lit): (1, max(d.x,0), d.x <= 0 ? 0 : pow(max(d.y,0), clamp(d.w)), 1).
 template <bool Fma, class M = MesaMath>
-inline float litSpecular(float nL, float nH, float shininess) {
+[[gnu::always_inline]] inline float litSpecular(float nL, float nH, float shininess) {
   if (0.0f >= nL) return 0.0f;
   // prog_to_nir's LIT clamps the exponent as fmax(fmin(w, 128), -128); llvmpipe's min and max are
   // x86's minps/maxps, which give the second operand when the first is NaN: a NaN shininess is 128.

@@ -30,8 +30,10 @@ inline float fmuladd(float a, float b, float c) {
 
 // The same with the decision made at compile time, for hot loops that are compiled twice (once
 // with target("fma"), where __builtin_fmaf is one instruction) and dispatched once per primitive.
+// These and the approximations below are always inlined: an out-of-line copy is compiled without
+// the caller's target and calls libm's fmaf.
 template <bool Fma>
-inline float fmuladdT(float a, float b, float c) {
+[[gnu::always_inline]] inline float fmuladdT(float a, float b, float c) {
   if constexpr (Fma) return __builtin_fmaf(a, b, c);
   else return a * b + c;
 }
@@ -106,7 +108,7 @@ inline uint32_t asBits(float f) {
 // lp_build_polynomial splits even and odd coefficients and evaluates both in x^2 with lp_build_mad
 // (llvm.fmuladd), then combines them with one more mad.
 template <bool Fma, int N>
-inline float polynomial(float x, const float (&c)[N]) {
+[[gnu::always_inline]] inline float polynomial(float x, const float (&c)[N]) {
   const float x2 = x * x;
   float even = c[N % 2 == 0 ? N - 2 : N - 1];
   for (int i = (N % 2 == 0 ? N - 4 : N - 3); i >= 0; i -= 2) even = fmuladdT<Fma>(x2, even, c[i]);
@@ -125,7 +127,7 @@ inline constexpr float kExp2Poly[6] = {1.0f, 0.693153073200168932794f, 0.2401536
 }  // namespace detail
 
 template <bool Fma>
-inline float log2ApproxT(float x) {
+[[gnu::always_inline]] inline float log2ApproxT(float x) {
   // lp_build_log2_approx: x = 2^e * m, m in [1,2); log2 = y*P(y^2) + e with y = (m-1)/(m+1).
   const uint32_t bits = detail::asBits(x);
   const float e = static_cast<float>(static_cast<int>((bits >> 23) & 0xff) - 127);
@@ -136,7 +138,7 @@ inline float log2ApproxT(float x) {
 }
 
 template <bool Fma>
-inline float exp2ApproxT(float x) {
+[[gnu::always_inline]] inline float exp2ApproxT(float x) {
   // lp_build_exp2: clamp to [-126.99999, 128] (2^128 is +inf: an overflowing pow stays infinite),
   // split into integer and fractional parts, 2^ip from exponent bits. The clamp keeps a NaN
   // (GALLIVM_NAN_RETURN_NAN_FIRST_NONNAN) and the polynomial of a NaN fraction is NaN: a NaN spot
@@ -152,7 +154,7 @@ inline float exp2ApproxT(float x) {
 }
 
 template <bool Fma>
-inline float powT(float x, float y) {
+[[gnu::always_inline]] inline float powT(float x, float y) {
   // The vertex shader runs with denormals treated as zero (draw_vbo sets DAZ), so a denormal base
   // takes the x == 0 branch too.
   if (std::fabs(x) < 1.17549435e-38f) return 0.0f;
@@ -192,7 +194,7 @@ inline FogConstants fogConstants(float start, float end, float density) {
 // The fog factor f of fragment fog coordinate c: multiplies and adds unfused (llvmpipe lowers
 // ffma), exp2 is lp_build_exp2; then saturate as fmax(f, 0) and fmin(., 1), where NaN gives 0.
 template <bool Fma>
-inline float fogFactorT(FogMode mode, const FogConstants& k, float c) {
+[[gnu::always_inline]] inline float fogFactorT(FogMode mode, const FogConstants& k, float c) {
   float f;
   if (mode == FogMode::Linear) {
     f = c * k.scale + k.bias;

@@ -105,7 +105,10 @@ void fogCoordinates(const DerivedState& ds, const VertexBatch& in, VertexOutputs
   }
 }
 
-void viewportAndClipMask(const DerivedState& ds, VertexOutputs& out, size_t n) {
+namespace {
+
+template <bool Fma>
+[[gnu::always_inline]] inline void viewportAndClipMaskT(const DerivedState& ds, VertexOutputs& out, size_t n) {
   for (size_t i = 0; i < n; ++i) {
     const float x = out.clip[0][i], y = out.clip[1][i], z = out.clip[2][i], w = out.clip[3][i];
     // Unordered compares: a NaN coordinate counts as outside every plane.
@@ -119,11 +122,27 @@ void viewportAndClipMask(const DerivedState& ds, VertexOutputs& out, size_t n) {
     out.mask[i] = m;
     // oow = 1/w (an IEEE divide), then fmuladd(x*oow, scale, translate).
     const float oow = 1.0f / w;
-    out.win[0][i] = mesa::fmuladd(x * oow, ds.vpScale[0], ds.vpTranslate[0]);
-    out.win[1][i] = mesa::fmuladd(y * oow, ds.vpScale[1], ds.vpTranslate[1]);
-    out.win[2][i] = mesa::fmuladd(z * oow, ds.vpScale[2], ds.vpTranslate[2]);
+    out.win[0][i] = mesa::fmuladdT<Fma>(x * oow, ds.vpScale[0], ds.vpTranslate[0]);
+    out.win[1][i] = mesa::fmuladdT<Fma>(y * oow, ds.vpScale[1], ds.vpTranslate[1]);
+    out.win[2][i] = mesa::fmuladdT<Fma>(z * oow, ds.vpScale[2], ds.vpTranslate[2]);
     out.win[3][i] = oow;
   }
+}
+
+#if defined(__x86_64__) || defined(__i386__)
+[[gnu::target("fma")]]
+#endif
+void viewportAndClipMaskFma(const DerivedState& ds, VertexOutputs& out, size_t n) {
+  viewportAndClipMaskT<true>(ds, out, n);
+}
+
+}  // namespace
+
+// Compiled twice, as the lighting kernels: the viewport's fused multiply-add is one instruction
+// where llvmpipe fuses, never a libm call.
+void viewportAndClipMask(const DerivedState& ds, VertexOutputs& out, size_t n) {
+  if (mesa::hostHasFma()) viewportAndClipMaskFma(ds, out, n);
+  else viewportAndClipMaskT<false>(ds, out, n);
 }
 
 }  // namespace glff
