@@ -310,11 +310,31 @@ void drawIndexed(ContextImpl& c, GLenum mode, GLsizei count, GLenum type, const 
   if (tooMany(count)) return;
   warnPrimitiveRestart(c);
   beginArrayDraw(c, mode, true);
-  c.batch.element.resize(c.batch.size());
+  VertexBatch& b = c.batch;
+  b.element.resize(b.size());
+  int64_t lo = INT64_MAX, hi = -1;
   for (GLsizei k = 0; k < count; ++k) {
     const int64_t e = elementIndex(type, indices, k);
-    emitVertex(c, s, e);
-    c.batch.element.push_back(static_cast<uint32_t>(e));
+    lo = std::min(lo, e);
+    hi = std::max(hi, e);
+    b.element.push_back(static_cast<uint32_t>(e));
+  }
+  // Each distinct element once (VertexBatch::ref), unless its range is too sparse for a table.
+  if (b.size() == 0 && hi - lo < 4 * static_cast<int64_t>(count) + 65536) {
+    std::vector<uint32_t>& slotOf = c.elementSlots;
+    slotOf.assign(static_cast<size_t>(hi - lo + 1), ~0u);
+    b.ref.resize(static_cast<size_t>(count));
+    for (GLsizei k = 0; k < count; ++k) {
+      uint32_t& slot = slotOf[b.element[k] - lo];
+      if (slot == ~0u) {
+        slot = b.size();
+        emitVertex(c, s, b.element[k]);
+      }
+      b.ref[k] = slot;
+    }
+    b.prims.back().count = static_cast<uint32_t>(count);
+  } else {
+    for (GLsizei k = 0; k < count; ++k) emitVertex(c, s, b.element[b.element.size() - count + k]);
   }
   endArrayDraw(c, s);
 }

@@ -19,6 +19,7 @@ void VertexBatch::clear() {
   for (auto* v : {&x, &y, &z, &w, &nx, &ny, &nz, &r, &g, &b, &a, &sr, &sg, &sb, &fog}) v->clear();
   edge.clear();
   element.clear();
+  ref.clear();
   for (auto& attr : mat)
     if (!attr[0].empty())
       for (auto& comp : attr) comp.clear();

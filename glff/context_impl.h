@@ -89,6 +89,9 @@ struct ContextImpl {
   // Vertices that glVertex put in the immediate-mode buffer outside glBegin/glEnd, held aside
   // while an array draw or a list's node uses the batch (startOwnDraw).
   VertexBatch strays;
+  // An indexed draw's table from element to batch vertex (api_arrays.cpp drawIndexed), kept for
+  // its capacity.
+  std::vector<uint32_t> elementSlots;
   // What varies per vertex in the batch (VertexAttribBit): the immediate-mode format, an array
   // draw's enabled arrays, a node's stored attributes. Mesa's programs read the others as
   // constants (ctx->VertexProgram._VaryingInputs).

@@ -11,6 +11,8 @@
 #include <cstdint>
 #include <cstring>
 
+#include "lanes.h"
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #endif
@@ -73,10 +75,12 @@ inline T clampLikeMesa(T x, T lo, T hi) {
 // --- Vertex program arithmetic (ffvertex_prog.c through prog_to_nir and gallivm) ------------------
 
 // Mesa IR MAD becomes fadd(fmul()) and llvmpipe lowers ffma: two roundings (prog_to_nir.c).
-inline float mad(float a, float b, float c) { return a * b + c; }
+template <class A, class B, class C>
+[[gnu::always_inline]] inline auto mad(A a, B b, C c) { return a * b + c; }
 
 // nir_lower_alu_to_scalar sums dot products from the last component (lower_reduction).
-inline float dp3(const float* a, const float* b) { return (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0]; }
+template <class A, class B>
+[[gnu::always_inline]] inline auto dp3(const A* a, const B* b) { return (a[2] * b[2] + a[1] * b[1]) + a[0] * b[0]; }
 inline float dp3(float ax, float ay, float az, float bx, float by, float bz) {
   return (az * bz + ay * by) + ax * bx;
 }
@@ -84,6 +88,8 @@ inline float dp3(float ax, float ay, float az, float bx, float by, float bz) {
 // RSQ: 1/sqrt(|x|) with a correctly rounded sqrt and an IEEE divide (lp_build_rsqrt; the
 // rsqrtps+Newton path is disabled in 22.3).
 inline float rsq(float x) { return 1.0f / std::sqrt(std::fabs(x)); }
+template <class L>
+[[gnu::always_inline]] inline typename L::F rsqT(typename L::F x) { return 1.0f / L::sqrt(L::abs(x)); }
 
 // lp_build_pow: pow(x, y) = x == 0 ? 0 : exp2(log2(x) * y), with llvmpipe's polynomial log2 and
 // exp2 (lp_build_log2_approx, lp_build_exp2). pow(0, 0) is 0, not 1. The T forms take the FMA
@@ -94,27 +100,17 @@ float exp2Approx(float x);
 
 namespace detail {
 
-inline float asFloat(uint32_t bits) {
-  float f;
-  std::memcpy(&f, &bits, sizeof f);
-  return f;
-}
-inline uint32_t asBits(float f) {
-  uint32_t bits;
-  std::memcpy(&bits, &f, sizeof bits);
-  return bits;
-}
-
 // lp_build_polynomial splits even and odd coefficients and evaluates both in x^2 with lp_build_mad
 // (llvm.fmuladd), then combines them with one more mad.
-template <bool Fma, int N>
-[[gnu::always_inline]] inline float polynomial(float x, const float (&c)[N]) {
-  const float x2 = x * x;
-  float even = c[N % 2 == 0 ? N - 2 : N - 1];
-  for (int i = (N % 2 == 0 ? N - 4 : N - 3); i >= 0; i -= 2) even = fmuladdT<Fma>(x2, even, c[i]);
-  float odd = c[N % 2 == 0 ? N - 1 : N - 2];
-  for (int i = (N % 2 == 0 ? N - 3 : N - 4); i >= 1; i -= 2) odd = fmuladdT<Fma>(x2, odd, c[i]);
-  return fmuladdT<Fma>(odd, x, even);
+template <bool Fma, class L, int N>
+[[gnu::always_inline]] inline typename L::F polynomial(typename L::F x, const float (&c)[N]) {
+  using F = typename L::F;
+  const F x2 = x * x;
+  F even = L::splat(c[N % 2 == 0 ? N - 2 : N - 1]);
+  for (int i = (N % 2 == 0 ? N - 4 : N - 3); i >= 0; i -= 2) even = L::template fmuladd<Fma>(x2, even, L::splat(c[i]));
+  F odd = L::splat(c[N % 2 == 0 ? N - 1 : N - 2]);
+  for (int i = (N % 2 == 0 ? N - 3 : N - 4); i >= 1; i -= 2) odd = L::template fmuladd<Fma>(x2, odd, L::splat(c[i]));
+  return L::template fmuladd<Fma>(odd, x, even);
 }
 
 // Minimax coefficients of llvmpipe's approximations (lp_bld_arit.c), rounded to float as gallivm does.
@@ -126,39 +122,43 @@ inline constexpr float kExp2Poly[6] = {1.0f, 0.693153073200168932794f, 0.2401536
 
 }  // namespace detail
 
-template <bool Fma>
-[[gnu::always_inline]] inline float log2ApproxT(float x) {
+// The approximations over lanes (lanes.h): L = lanes::Scalar is one float, the vector forms apply
+// the same operations lane by lane, as llvmpipe does over its 8 lanes.
+template <bool Fma, class L = lanes::Scalar>
+[[gnu::always_inline]] inline typename L::F log2ApproxT(typename L::F x) {
   // lp_build_log2_approx: x = 2^e * m, m in [1,2); log2 = y*P(y^2) + e with y = (m-1)/(m+1).
-  const uint32_t bits = detail::asBits(x);
-  const float e = static_cast<float>(static_cast<int>((bits >> 23) & 0xff) - 127);
-  const float m = detail::asFloat((bits & 0x007fffffu) | 0x3f800000u);
-  const float y = (m - 1.0f) / (m + 1.0f);
-  const float z = y * y;
-  return fmuladdT<Fma>(y, detail::polynomial<Fma>(z, detail::kLog2Poly), e);
+  using F = typename L::F;
+  const typename L::U bits = L::bits(x);
+  const F e = L::toFloat(L::asSigned((bits >> 23) & 0xffu) - 127);
+  const F m = L::fromBits((bits & 0x007fffffu) | 0x3f800000u);
+  const F y = (m - 1.0f) / (m + 1.0f);
+  const F z = y * y;
+  return L::template fmuladd<Fma>(y, detail::polynomial<Fma, L>(z, detail::kLog2Poly), e);
 }
 
-template <bool Fma>
-[[gnu::always_inline]] inline float exp2ApproxT(float x) {
+template <bool Fma, class L = lanes::Scalar>
+[[gnu::always_inline]] inline typename L::F exp2ApproxT(typename L::F x) {
   // lp_build_exp2: clamp to [-126.99999, 128] (2^128 is +inf: an overflowing pow stays infinite),
   // split into integer and fractional parts, 2^ip from exponent bits. The clamp keeps a NaN
   // (GALLIVM_NAN_RETURN_NAN_FIRST_NONNAN) and the polynomial of a NaN fraction is NaN: a NaN spot
   // exponent makes the colour NaN, which the vertex clamp turns into 1. (A NaN shininess never
-  // gets here: LIT clamps it to 128 first, lighting.cpp litSpecular.)
-  if (x != x) return x;
-  if (x > 128.0f) x = 128.0f;
-  if (x < -126.99999f) x = -126.99999f;
-  const float ip = std::floor(x);
-  const float f = x - ip;
-  const float twoIp = detail::asFloat(static_cast<uint32_t>(static_cast<int>(ip) + 127) << 23);
-  return twoIp * detail::polynomial<Fma>(f, detail::kExp2Poly);
+  // gets here: LIT clamps it to 128 first, lighting.cpp litSpecular.) Here the NaN is x itself.
+  using F = typename L::F;
+  const auto isNan = x != x;
+  F c = L::select(x > 128.0f, L::splat(128.0f), x);
+  c = L::select(c < -126.99999f, L::splat(-126.99999f), c);
+  const F ip = L::floorClamped(c);
+  const F f = c - ip;
+  const F twoIp = L::fromBits(L::asUnsigned(L::truncate(ip) + 127) << 23);
+  return L::select(isNan, x, twoIp * detail::polynomial<Fma, L>(f, detail::kExp2Poly));
 }
 
-template <bool Fma>
-[[gnu::always_inline]] inline float powT(float x, float y) {
+template <bool Fma, class L = lanes::Scalar>
+[[gnu::always_inline]] inline typename L::F powT(typename L::F x, typename L::F y) {
   // The vertex shader runs with denormals treated as zero (draw_vbo sets DAZ), so a denormal base
   // takes the x == 0 branch too.
-  if (std::fabs(x) < 1.17549435e-38f) return 0.0f;
-  return exp2ApproxT<Fma>(log2ApproxT<Fma>(x) * y);
+  const auto zero = L::abs(x) < 1.17549435e-38f;
+  return L::select(zero, L::splat(0.0f), exp2ApproxT<Fma, L>(log2ApproxT<Fma, L>(x) * y));
 }
 
 // --- Fog (ffvertex_prog.c build_fog; ff_fragment_shader.cpp emit_fog_instructions as glsl_to_nir

@@ -101,7 +101,7 @@ class Assembler {
       splitBefore_ = before;
       splitAfter_ = after;
       bool clipped = false;
-      for (uint32_t i : idx) clipped |= out_.mask[i] != 0;
+      for (uint32_t i : idx) clipped |= out_.mask[slot(i)] != 0;
       remap_ = idx.data();
       run(mode, 0, static_cast<uint32_t>(idx.size()), clipped);
       remap_ = nullptr;
@@ -228,7 +228,7 @@ class Assembler {
   // (vsplit_add_cache) maps elements to vertices through 256 direct-mapped entries, so an element
   // shares the earlier vertex only while no other element has displaced it.
   void fillCacheSlots(uint32_t b, uint32_t n) {
-    cacheSlot_.assign(in_.size(), 0);
+    cacheSlot_.assign(in_.streamSize(), 0);
     uint32_t lo = ~0u, hi = 0;
     for (uint32_t k = 0; k < n; ++k) {
       lo = std::min(lo, in_.element[index(b, k)]);
@@ -252,14 +252,19 @@ class Assembler {
   }
 
   uint32_t index(uint32_t base, uint32_t i) const { return remap_ ? remap_[base + i] : base + i; }
+  // The batch vertex at stream position i (VertexBatch::ref).
+  uint32_t slot(uint32_t i) const { return in_.ref.empty() ? i : in_.ref[i]; }
 
   bool pipelineNeeded(uint32_t start, uint32_t count) const {
     for (uint32_t i = start; i < start + count; ++i)
-      if (out_.mask[i] != 0) return true;
+      if (out_.mask[slot(i)] != 0) return true;
     return false;
   }
 
+  // Stream position i as a ClipVertex.
   void vertex(uint32_t i, ClipVertex& v) const {
+    v.id = vertexId(i);
+    i = slot(i);
     for (int c = 0; c < 4; ++c) {
       v.clip[c] = out_.clip[c][i];
       v.win[c] = out_.win[c][i];
@@ -269,7 +274,6 @@ class Assembler {
     v.fog = out_.fog.empty() ? 0.0f : out_.fog[i];
     v.mask = out_.mask[i];
     v.edgeflag = in_.edge[i];
-    v.id = vertexId(i);
   }
 
   // One primitive run: the direct path (lp_setup_vbuf.c) or the draw pipeline
@@ -281,7 +285,7 @@ class Assembler {
     // Each run is a new vertex buffer of the draw module; only the vbuf model reads the ids.
     ++runSerial_;
     cacheSlot_.clear();
-    if (rs_.polyStipple && rs_.unfilled && !stippleBound_ && indexed_ && in_.element.size() == in_.size())
+    if (rs_.polyStipple && rs_.unfilled && !stippleBound_ && indexed_ && in_.element.size() == in_.streamSize())
       fillCacheSlots(b, n);
     // Edge flags of each decomposed triangle (bit i: edge v_i -> v_i+1 is a polygon edge), as
     // draw_decompose_tmp.h sets them; only unfilled polygons read them.
@@ -541,7 +545,7 @@ class Assembler {
   }
 
   void point(uint32_t i, bool pipeline) {
-    if (out_.mask[i] != 0) return;  // clip_point drops any point whose own vertex is outside
+    if (out_.mask[slot(i)] != 0) return;  // clip_point drops any point whose own vertex is outside
     if (pipeline) resetStipple();   // stipple_reset_point: the unfilled edges of a later draw see it
     ClipVertex v;
     vertex(i, v);

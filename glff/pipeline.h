@@ -42,6 +42,20 @@ struct RasterState;  // raster.h
 
 void transformVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
 void lightVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
+
+// The instruction sets the vertex stage is compiled for (lanes.h): the best the CPU has, unless
+// GLFF_ISA=scalar|avx2|avx512 asks for less. All give the same bits.
+enum class VertexIsa { Scalar, Avx2, Avx512 };
+VertexIsa hostVertexIsa();
+bool vertexIsaSupported(VertexIsa isa);
+const char* vertexIsaName(VertexIsa isa);
+void lightVerticesWith(VertexIsa isa, const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
+
+// A lighting kernel over vertices [begin, end) of the batch; the per-ISA objects' tables of them,
+// [fma][lighting key bits] (lighting_kernel.h), null where the object was not built.
+using LightRangeKernel = void (*)(const DerivedState&, const VertexBatch&, VertexOutputs&, size_t, size_t);
+const LightRangeKernel* lightKernelsAvx2(bool fma);
+const LightRangeKernel* lightKernelsAvx512(bool fma);
 void lightVerticesGeneral(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
 void clampColors(const DerivedState& ds, VertexOutputs& out, size_t n);
 void fogCoordinates(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);

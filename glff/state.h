@@ -260,11 +260,18 @@ struct VertexBatch {
   // The array element of each vertex of an indexed array draw (glDrawElements), which the draw
   // module's vertex cache shares vertices by (pipeline.cpp); empty for other draws.
   std::vector<uint32_t> element;
+  // An indexed draw fetches, transforms and lights each array element once: the batch's vertices
+  // are the distinct elements, and position k of the primitive stream (what Primitive::start and
+  // count count) is batch vertex ref[k]. Empty: position k is vertex k. Lighting is a function of
+  // the element alone within one draw, so the bits are those of lighting every position.
+  std::vector<uint32_t> ref;
   // Per-vertex material attributes (glMaterial between vertices), for the material bits of
   // ContextImpl::perVertexAttribs; [attribute][component][vertex].
   std::array<std::array<std::vector<float>, 4>, kMaterialAttribs> mat;
   std::vector<Primitive> prims;
   uint32_t size() const { return static_cast<uint32_t>(x.size()); }
+  // Positions of the primitive stream.
+  uint32_t streamSize() const { return ref.empty() ? size() : static_cast<uint32_t>(ref.size()); }
   void clear();
   void reserve(size_t n);
 };

@@ -62,3 +62,7 @@ add_executable(precision_test precision_test.cpp)
 target_include_directories(precision_test PRIVATE ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(precision_test PRIVATE glff_osmesa glff_options GTest::gtest_main)
 gtest_discover_tests(precision_test DISCOVERY_TIMEOUT 60)
+if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64|i.86")
+  add_test(NAME isa_objects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/isa_objects_test.sh "$<TARGET_OBJECTS:glff_objects>"
+    COMMAND_EXPAND_LISTS)
+endif()

@@ -282,7 +282,7 @@ TEST(Lighting, SpecialisedKernelsMatchTheGeneralPathBitForBit) {
       DerivedState ds;
       validate(c, ds);
       VertexBatch b;
-      for (int i = 0; i < 64; ++i) {
+      for (int i = 0; i < 71; ++i) {
         for (auto* v : {&b.x, &b.y, &b.z, &b.nx, &b.ny, &b.nz, &b.r, &b.g, &b.b, &b.a}) v->push_back(u(rng));
         b.w.push_back(1.0f);
       }
@@ -290,22 +290,30 @@ TEST(Lighting, SpecialisedKernelsMatchTheGeneralPathBitForBit) {
       for (int m = 0; m < kMaterialAttribs; ++m)
         if (c.perVertexAttribs & (kAttribMaterial0 << m))
           for (auto& ch : b.mat[m])
-            for (int i = 0; i < 64; ++i) ch.push_back(m >= 8 ? 128 * std::fabs(u(rng)) / 2 : u(rng));
-      VertexOutputs fast, general;
-      fast.resize(b.size(), true, false);
+            for (int i = 0; i < 71; ++i) ch.push_back(m >= 8 ? 128 * std::fabs(u(rng)) / 2 : u(rng));
+      VertexOutputs general;
       general.resize(b.size(), true, false);
-      transformVertices(ds, b, fast);
       transformVertices(ds, b, general);
-      lightVertices(ds, b, fast);
       lightVerticesGeneral(ds, b, general);
-      for (int slot = 0; slot < 4; ++slot)
-        for (int ch = 0; ch < 4; ++ch)
-          ASSERT_EQ(0, std::memcmp(fast.color[slot][ch].data(), general.color[slot][ch].data(), b.size() * sizeof(float)))
-              << "combo " << combo << " slot " << slot << " channel " << ch << "\n" << ds.key.to_string();
-      ++compared;
+      // Every instruction set this CPU has, each with a tail of vertices the scalar kernel lights.
+      for (VertexIsa isa : {VertexIsa::Scalar, VertexIsa::Avx2, VertexIsa::Avx512}) {
+        if (!vertexIsaSupported(isa)) continue;
+        VertexOutputs fast;
+        fast.resize(b.size(), true, false);
+        transformVertices(ds, b, fast);
+        lightVerticesWith(isa, ds, b, fast);
+        for (int slot = 0; slot < 4; ++slot)
+          for (int ch = 0; ch < 4; ++ch)
+            ASSERT_EQ(0, std::memcmp(fast.color[slot][ch].data(), general.color[slot][ch].data(), b.size() * sizeof(float)))
+                << vertexIsaName(isa) << " combo " << combo << " slot " << slot << " channel " << ch << "\n"
+                << ds.key.to_string();
+        ++compared;
+      }
     }
   }
-  EXPECT_EQ(compared, 256);
+  int isas = 0;
+  for (VertexIsa isa : {VertexIsa::Scalar, VertexIsa::Avx2, VertexIsa::Avx512}) isas += vertexIsaSupported(isa);
+  EXPECT_EQ(compared, 256 * isas);
 }
 
 }  // namespace
