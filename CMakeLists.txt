@@ -30,6 +30,9 @@ target_compile_options(glff_options INTERFACE -Wall -Wextra -ffp-contract=off -f
 # arithmetic of the precise mode, where no Mesa bit pattern is to be matched.
 find_package(glm REQUIRED)
 target_link_libraries(glff_options INTERFACE glm::glm)
+# The raster threads (glff/raster_threads.cpp).
+find_package(Threads REQUIRED)
+target_link_libraries(glff_options INTERFACE Threads::Threads)
 target_include_directories(glff_options INTERFACE
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
@@ -38,7 +41,7 @@ set(GLFF_SOURCES
   glff/api_arrays.cpp glff/api_attrib.cpp glff/api_fog.cpp glff/api_get.cpp glff/api_matrix.cpp glff/api_readpixels.cpp
   glff/api_state.cpp glff/api_stipple.cpp glff/api_vertex.cpp glff/clip.cpp glff/context.cpp
   glff/framebuffer.cpp glff/lighting.cpp glff/lighting_avx2.cpp glff/lighting_avx512.cpp glff/matrix.cpp glff/mesa_rules.cpp
-  glff/pipeline.cpp glff/raster.cpp glff/raster_points_lines.cpp glff/transform.cpp
+  glff/pipeline.cpp glff/raster.cpp glff/raster_points_lines.cpp glff/raster_threads.cpp glff/transform.cpp
   glff/unimplemented.cpp glff/validate.cpp glff/api_dispatch.cpp glff/display_list.cpp glff/vbo_exec.cpp)
 add_library(glff_objects OBJECT ${GLFF_SOURCES})
 # The per-instruction-set objects of the vertex stage (lanes.h); elsewhere they compile to stubs.

@@ -64,6 +64,15 @@ endforeach()
 add_test(NAME scene/random-seeds-1-40
   COMMAND glff-diff --quiet --no-images -j 2 --out ${CMAKE_BINARY_DIR}/random-tests --random 40 --seed 1)
 
+# The same corpus and generated scenes with every draw rasterized by 2 and by 4 raster threads
+# (raster_threads.h): identical to llvmpipe as with one.
+foreach(threads 2 4)
+  add_test(NAME corpus_threads_${threads}
+    COMMAND glff-diff --quiet --no-images -j 1 --out ${CMAKE_BINARY_DIR}/threads-${threads} --random 40 --seed 1 ${GLFF_SCENE_DIR})
+  set_tests_properties(corpus_threads_${threads} PROPERTIES
+    ENVIRONMENT "GLFF_NUM_THREADS=${threads};GLFF_THREAD_MIN_VERTICES=0")
+endforeach()
+
 # Numerical stability: glff and Mesa per-vertex colours against the double-precision evaluator.
 add_executable(stability_test stability_test.cpp)
 target_link_libraries(stability_test PRIVATE glff_conformance)
@@ -82,3 +91,5 @@ add_test(NAME precision_fast_corpus COMMAND precision_corpus_test ${GLFF_SCENE_D
 # immediate-mode buffer under a list's node), kept as regressions.
 add_test(NAME api_differential_seed_2067 COMMAND differential_test 1 2067)
 add_test(NAME api_differential_seed_7257 COMMAND differential_test 1 7257)
+add_test(NAME api_differential_threads COMMAND differential_test 100 5001)
+set_tests_properties(api_differential_threads PROPERTIES ENVIRONMENT "GLFF_NUM_THREADS=3;GLFF_THREAD_MIN_VERTICES=0")

@@ -7,6 +7,7 @@
 #include <functional>
 #include <initializer_list>
 #include <map>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,6 +38,8 @@ inline StipplePattern filledStipple() {
   p.fill(0xffffffffu);
   return p;
 }
+
+class RasterThreads;
 
 struct ContextImpl {
   Context* owner = nullptr;  // the Context whose state this is (display lists replay through it)
@@ -92,6 +95,8 @@ struct ContextImpl {
   // An indexed draw's table from element to batch vertex (api_arrays.cpp drawIndexed), kept for
   // its capacity.
   std::vector<uint32_t> elementSlots;
+  // The raster threads (raster_threads.h), started at the first draw that uses them.
+  std::shared_ptr<RasterThreads> rasterThreads;
   // What varies per vertex in the batch (VertexAttribBit): the immediate-mode format, an array
   // draw's enabled arrays, a node's stored attributes. Mesa's programs read the others as
   // constants (ctx->VertexProgram._VaryingInputs).

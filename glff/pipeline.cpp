@@ -14,6 +14,8 @@
 //   rasterTriangle()      raster.cpp        snapping, facing, culling, coverage, interpolation,
 //                                           llvmpipe's own polygon offset
 //   rasterPoint/Line()    raster_points_lines.cpp
+//                         (run by the raster threads of raster_threads.cpp, each on its band of
+//                         rows, for draws big enough; else by the Assembler itself)
 //   shadeFragment()       fragment_shader.h colour sum, fog
 //   writeFragment()       fragment_ops.h    alpha test, depth test, blending, colour mask, write
 //
@@ -30,6 +32,7 @@
 #include "mesa_rules.h"
 #include "pipeline.h"
 #include "raster.h"
+#include "raster_threads.h"
 
 namespace glff {
 
@@ -43,16 +46,50 @@ namespace {
 constexpr uint32_t kVsplitMaxVertices = 4096;
 constexpr uint32_t kVsplitSegment = 1024;
 
+// Where the Assembler's primitives go: straight to the rasterizer, or to the raster threads
+// (raster_threads.h), which run them in the same order.
+struct RasterSink {
+  RasterThreads* threads = nullptr;
+  const RasterState* states[RasterThreads::kMaxStates] = {};
+  int index(const RasterState& rs) const { return &rs == states[0] ? 0 : 1; }
+  void triangle(const RasterState& rs, const ClipVertex& a, const ClipVertex& b, const ClipVertex& c,
+                const ClipVertex& provoking, bool setupFtz) {
+    if (threads) threads->triangle(index(rs), a, b, c, provoking, setupFtz);
+    else rasterTriangle(rs, a, b, c, provoking, setupFtz);
+  }
+  void line(const RasterState& rs, const ClipVertex& a, const ClipVertex& b) {
+    if (threads) threads->line(index(rs), a, b);
+    else rasterLine(rs, a, b);
+  }
+  void point(const RasterState& rs, const ClipVertex& a) {
+    if (threads) threads->point(index(rs), a);
+    else rasterPoint(rs, a);
+  }
+};
+
 class Assembler {
  public:
   Assembler(const DerivedState& ds, const VertexBatch& in, const VertexOutputs& out, const RasterState& rs,
-            uint32_t& stippleCounter)
+            uint32_t& stippleCounter, RasterThreads* threads)
       : ds_(ds), in_(in), out_(out), rs_(rs), stippleCounter_(stippleCounter), rsStippled_(rs) {
     for (int i = 0; i < 3; ++i) {
       window_.scale[i] = ds.vpScale[i];
       window_.translate[i] = ds.vpTranslate[i];
     }
     rsStippled_.stippleLinesAndPoints = true;
+    raster_.states[0] = &rs_;
+    raster_.states[1] = &rsStippled_;
+    if (threads) {
+      raster_.threads = threads;
+      threads->begin(raster_.states, RasterThreads::kMaxStates, &out_);
+    }
+  }
+  Assembler(const Assembler&) = delete;
+  Assembler& operator=(const Assembler&) = delete;
+
+  // Every primitive drawn is in the framebuffer.
+  void finishRaster() {
+    if (raster_.threads) raster_.threads->finish();
   }
 
   // llvmpipe flushes the draw module at the end of every draw call (llvmpipe_draw_vbo): state the
@@ -133,6 +170,7 @@ class Assembler {
   const VertexBatch& in_;
   const VertexOutputs& out_;
   const RasterState& rs_;
+  RasterSink raster_;
   ClipWindow window_;
   bool indexed_ = false;
   // Vertex indices of a piece of a long draw, or null.
@@ -182,8 +220,8 @@ class Assembler {
   }
 
   void rasterUnfilled(const RasterState& rs, const UnfilledPrim& u) {
-    if (u.line) rasterLine(rs, u.a, u.b);
-    else rasterPoint(rs, u.a);
+    if (u.line) raster_.line(rs, u.a, u.b);
+    else raster_.point(rs, u.a);
   }
   void flushUnfilled(const RasterState& rs) {
     for (const UnfilledPrim& u : unfilled_) rasterUnfilled(rs, u);
@@ -265,14 +303,7 @@ class Assembler {
   void vertex(uint32_t i, ClipVertex& v) const {
     v.id = vertexId(i);
     i = slot(i);
-    for (int c = 0; c < 4; ++c) {
-      v.clip[c] = out_.clip[c][i];
-      v.win[c] = out_.win[c][i];
-    }
-    for (int s = 0; s < 4; ++s)
-      for (int c = 0; c < 4; ++c) v.color[s][c] = out_.color[s][c].empty() ? 0.0f : out_.color[s][c][i];
-    v.fog = out_.fog.empty() ? 0.0f : out_.fog[i];
-    v.mask = out_.mask[i];
+    loadClipVertex(out_, i, v);
     v.edgeflag = in_.edge[i];
   }
 
@@ -350,12 +381,17 @@ class Assembler {
   }
 
   void triangle(uint32_t i0, uint32_t i1, uint32_t i2, bool pipeline, unsigned edges, bool reset) {
+    if (!pipeline && raster_.threads) {
+      // llvmpipe's own setup of the vertices as they are: the raster threads read them in place.
+      raster_.threads->batchTriangle(0, slot(i0), slot(i1), slot(i2));
+      return;
+    }
     ClipVertex v[3];
     vertex(i0, v[0]);
     vertex(i1, v[1]);
     vertex(i2, v[2]);
     if (!pipeline) {
-      rasterTriangle(rs_, v[0], v[1], v[2], v[2], /*setupFtz=*/true);
+      raster_.triangle(rs_, v[0], v[1], v[2], v[2], /*setupFtz=*/true);
       return;
     }
     const uint32_t orMask = v[0].mask | v[1].mask | v[2].mask;
@@ -399,7 +435,7 @@ class Assembler {
       }
     }
     if (!rs_.drawStages) {
-      rasterTriangle(rs_, a, b, c, prov, /*setupFtz=*/false);
+      raster_.triangle(rs_, a, b, c, prov, /*setupFtz=*/false);
       return;
     }
     drawStagesTriangle(a, b, c, prov, edges, det, reset);
@@ -451,7 +487,7 @@ class Assembler {
     if (!rs_.unfilled) {
       bindStipple();
       resetStipple();  // stipple_reset_tri
-      rasterTriangle(rs_, v[0], v[1], v[2], p, /*setupFtz=*/false);
+      raster_.triangle(rs_, v[0], v[1], v[2], p, /*setupFtz=*/false);
       return;
     }
     // unfilled: det < 0 is counter-clockwise; zero area takes the back face's mode.
@@ -460,7 +496,7 @@ class Assembler {
     if (mode == GL_FILL) {
       bindStipple();
       resetStipple();
-      rasterTriangle(rs_, v[0], v[1], v[2], v[2], /*setupFtz=*/false);
+      raster_.triangle(rs_, v[0], v[1], v[2], v[2], /*setupFtz=*/false);
     } else if (mode == GL_LINE) {
       // Each edge needs its polygon-edge flag and its start vertex's edge flag; the order and
       // direction (2->0, 0->1, 1->2) decide the diamond rule, the interpolation base and where the
@@ -549,7 +585,7 @@ class Assembler {
     if (pipeline) resetStipple();   // stipple_reset_point: the unfilled edges of a later draw see it
     ClipVertex v;
     vertex(i, v);
-    rasterPoint(rs_, v);
+    raster_.point(rs_, v);
   }
 
   void line(uint32_t i0, uint32_t i1, bool pipeline, bool reset) {
@@ -564,16 +600,35 @@ class Assembler {
       // Flat lines keep the provoking (second) endpoint's colour even when it was clipped.
       if (ds_.flat) std::memcpy(v[1].color, provoking, sizeof provoking);
     }
-    if (!rs_.lineStipple) return rasterLine(rs_, v[0], v[1]);
+    if (!rs_.lineStipple) return raster_.line(rs_, v[0], v[1]);
     // The flatshade stage before the stipple stage gives both ends the provoking colours, so that
     // every piece is drawn in them.
     if (ds_.flat) std::memcpy(v[0].color, v[1].color, sizeof v[0].color);
     if (reset) stippleCounter_ = 0;
-    stippleLine(v[0], v[1], [&](const ClipVertex& s, const ClipVertex& e) { rasterLine(rs_, s, e); });
+    stippleLine(v[0], v[1], [&](const ClipVertex& s, const ClipVertex& e) { raster_.line(rs_, s, e); });
   }
 };
 
 }  // namespace
+
+void loadClipVertex(const VertexOutputs& out, uint32_t i, ClipVertex& v) {
+  for (int c = 0; c < 4; ++c) {
+    v.clip[c] = out.clip[c][i];
+    v.win[c] = out.win[c][i];
+  }
+  for (int s = 0; s < 4; ++s)
+    for (int c = 0; c < 4; ++c) v.color[s][c] = out.color[s][c].empty() ? 0.0f : out.color[s][c][i];
+  v.fog = out.fog.empty() ? 0.0f : out.fog[i];
+  v.mask = out.mask[i];
+}
+
+void loadRasterVertex(const VertexOutputs& out, uint32_t i, unsigned slots, ClipVertex& v) {
+  for (int c = 0; c < 4; ++c) v.win[c] = out.win[c][i];
+  for (int s = 0; s < 4; ++s)
+    if (slots & (1u << s))
+      for (int c = 0; c < 4; ++c) v.color[s][c] = out.color[s][c][i];
+  v.fog = out.fog.empty() ? 0.0f : out.fog[i];
+}
 
 void drawBatch(ContextImpl& ctx) {
   VertexBatch& batch = ctx.batch;
@@ -606,7 +661,13 @@ void drawBatch(ContextImpl& ctx) {
   viewportAndClipMask(ds, out, n);
 
   const RasterState rs = makeRasterState(ctx, ds);
-  Assembler assembler(ds, batch, out, rs, ctx.drawStippleCounter);
+  // Big enough draws go to the raster threads; the image is the same either way.
+  RasterThreads* threads = nullptr;
+  if (rasterThreadCount() > 1 && batch.streamSize() >= rasterThreadMinVertices()) {
+    if (!ctx.rasterThreads) ctx.rasterThreads = std::make_shared<RasterThreads>(rasterThreadCount());
+    threads = ctx.rasterThreads.get();
+  }
+  Assembler assembler(ds, batch, out, rs, ctx.drawStippleCounter, threads);
   // Mesa hands consecutive primitives of one mode to llvmpipe as one multi-draw
   // (st_draw_gallium_multimode), so the draw module is flushed where the mode changes.
   GLenum lastMode = ~0u;
@@ -616,6 +677,7 @@ void drawBatch(ContextImpl& ctx) {
     assembler.draw(p);
   }
   assembler.flushDrawModule();
+  assembler.finishRaster();
   batch.clear();
 }
 

@@ -38,6 +38,13 @@ struct ClipVertex {
 
 constexpr uint64_t kNewClipVertex = ~0ull;
 
+// Batch vertex i of the vertex stage's outputs as a ClipVertex: positions, colours, fog coordinate
+// and clip mask (the Assembler adds the edge flag and the id).
+void loadClipVertex(const VertexOutputs& out, uint32_t i, ClipVertex& v);
+// What rasterTriangle reads of it: window position, fog coordinate, and the colour slots in
+// `slots` (bit ColorSlot); the rest is left as it is.
+void loadRasterVertex(const VertexOutputs& out, uint32_t i, unsigned slots, ClipVertex& v);
+
 struct RasterState;  // raster.h
 
 void transformVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);

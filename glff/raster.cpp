@@ -246,33 +246,48 @@ template <bool Fma>
 
   mesa::DenormalMode::set(true);  // lp_rast runs fragments with FTZ/DAZ
   const int64_t one = mesa::kFixedOne;
+  const int64_t step0 = e[0].dcdx * one, step1 = e[1].dcdx * one, step2 = e[2].dcdx * one;
   for (int py = by0; py < by1; ++py) {
-    int64_t row[3];
-    for (int i = 0; i < 3; ++i) row[i] = e[i].c - e[i].dcdx * one * bx0 + e[i].dcdy * one * py;
-    for (int px = bx0; px < bx1; ++px) {
-      if (row[0] > 0 && row[1] > 0 && row[2] > 0 && (!rs.polyStipple || rs.stippleKeeps(px, py))) {
-        Fragment f;
-        f.x = px;
-        f.y = py;
-        const float fx = static_cast<float>(px), fy = static_cast<float>(py);
-        f.z = zPlane.at<Fma>(fx, fy);
-        if (rs.setupOffset) f.z = f.z + zOffset;
-        const float rw = perspective ? 1.0f / wPlane.at<Fma>(fx, fy) : 0.0f;
-        float col[7];
-        if (!interpolated) {
-          std::copy(constColor, constColor + channels, col);
-        } else {
-          for (int ch = 0; ch < channels; ++ch) col[ch] = colorPlanes[ch].at<Fma>(fx, fy) * rw;
-        }
-        const float fogCoord = rs.fog ? fogPlane.at<Fma>(fx, fy) * rw : 0.0f;
-        shadeFragment<Fma>(rs, col, fogCoord, f.color);
-        writeFragment(rs, f);
+    // The covered pixels of a row are one run (the triangle is convex): find where it starts and
+    // ends by stepping the three edge functions, then shade the run.
+    int64_t r0 = e[0].c - e[0].dcdx * one * bx0 + e[0].dcdy * one * py;
+    int64_t r1 = e[1].c - e[1].dcdx * one * bx0 + e[1].dcdy * one * py;
+    int64_t r2 = e[2].c - e[2].dcdx * one * bx0 + e[2].dcdy * one * py;
+    int px = bx0;
+    while (px < bx1 && !(r0 > 0 && r1 > 0 && r2 > 0)) {
+      r0 -= step0;
+      r1 -= step1;
+      r2 -= step2;
+      ++px;
+    }
+    const int start = px;
+    while (px < bx1 && r0 > 0 && r1 > 0 && r2 > 0) {
+      r0 -= step0;
+      r1 -= step1;
+      r2 -= step2;
+      ++px;
+    }
+    for (int x = start; x < px; ++x) {
+      if (rs.polyStipple && !rs.stippleKeeps(x, py)) continue;
+      Fragment f;
+      f.x = x;
+      f.y = py;
+      const float fx = static_cast<float>(x), fy = static_cast<float>(py);
+      f.z = zPlane.at<Fma>(fx, fy);
+      if (rs.setupOffset) f.z = f.z + zOffset;
+      const float rw = perspective ? 1.0f / wPlane.at<Fma>(fx, fy) : 0.0f;
+      float col[7];
+      if (!interpolated) {
+        std::copy(constColor, constColor + channels, col);
+      } else {
+        for (int ch = 0; ch < channels; ++ch) col[ch] = colorPlanes[ch].at<Fma>(fx, fy) * rw;
       }
-      for (int i = 0; i < 3; ++i) row[i] -= e[i].dcdx * one;
+      const float fogCoord = rs.fog ? fogPlane.at<Fma>(fx, fy) * rw : 0.0f;
+      shadeFragment<Fma>(rs, col, fogCoord, f.color);
+      writeFragment(rs, f);
     }
   }
 }
-
 
 #if defined(__x86_64__) || defined(__i386__)
 [[gnu::target("fma")]] void rasterTriangleFma(const RasterState& rs, const ClipVertex& a, const ClipVertex& b,
