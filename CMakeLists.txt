@@ -41,12 +41,12 @@ set(GLFF_SOURCES
   glff/api_arrays.cpp glff/api_attrib.cpp glff/api_fog.cpp glff/api_get.cpp glff/api_matrix.cpp glff/api_readpixels.cpp
   glff/api_state.cpp glff/api_stipple.cpp glff/api_vertex.cpp glff/clip.cpp glff/context.cpp
   glff/framebuffer.cpp glff/lighting.cpp glff/lighting_avx2.cpp glff/lighting_avx512.cpp glff/matrix.cpp glff/mesa_rules.cpp
-  glff/pipeline.cpp glff/raster.cpp glff/raster_points_lines.cpp glff/raster_threads.cpp glff/transform.cpp
+  glff/pipeline.cpp glff/raster.cpp glff/raster_avx2.cpp glff/raster_points_lines.cpp glff/raster_threads.cpp glff/transform.cpp
   glff/unimplemented.cpp glff/validate.cpp glff/api_dispatch.cpp glff/display_list.cpp glff/vbo_exec.cpp)
 add_library(glff_objects OBJECT ${GLFF_SOURCES})
 # The per-instruction-set objects of the vertex stage (lanes.h); elsewhere they compile to stubs.
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64|i.86")
-  set_source_files_properties(glff/lighting_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
+  set_source_files_properties(glff/lighting_avx2.cpp glff/raster_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
   set_source_files_properties(glff/lighting_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
 endif()
 target_link_libraries(glff_objects PUBLIC glff_options)

@@ -73,6 +73,14 @@ foreach(threads 2 4)
     ENVIRONMENT "GLFF_NUM_THREADS=${threads};GLFF_THREAD_MIN_VERTICES=0")
 endforeach()
 
+# The same with the vertex stage and the span shader on each instruction set glff dispatches to
+# below the host's best (GLFF_ISA; lanes.h): scalar, and AVX2 where the host has AVX-512.
+foreach(isa scalar avx2)
+  add_test(NAME corpus_isa_${isa}
+    COMMAND glff-diff --quiet --no-images -j 1 --out ${CMAKE_BINARY_DIR}/isa-${isa} --random 40 --seed 1 ${GLFF_SCENE_DIR})
+  set_tests_properties(corpus_isa_${isa} PROPERTIES ENVIRONMENT "GLFF_ISA=${isa}")
+endforeach()
+
 # Numerical stability: glff and Mesa per-vertex colours against the double-precision evaluator.
 add_executable(stability_test stability_test.cpp)
 target_link_libraries(stability_test PRIVATE glff_conformance)

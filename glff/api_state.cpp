@@ -611,27 +611,20 @@ void Context::exec_Clear(GLbitfield mask) {
   writableRect(c, x0, y0, x1, y1);
   if (x0 >= x1 || y0 >= y1) return;
   if (mask & GL_COLOR_BUFFER_BIT) {
+    // glClear honours the colour mask (GL 1.5 section 4.2.3).
+    const bool colorMask[4] = {c.colorOps.colorMask[0], c.colorOps.colorMask[1], c.colorOps.colorMask[2],
+                               c.colorOps.colorMask[3]};
     if (fb.storage == ColorStorage::Unorm8) {
       uint8_t px[4];
       for (int i = 0; i < 4; ++i) px[i] = mesa::clearColorUnorm8(c.clearColor[i]);
-      // glClear honours the colour mask (GL 1.5 section 4.2.3).
-      const auto& mask = c.colorOps.colorMask;
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x)
-          for (int ch = 0; ch < 4; ++ch)
-            if (mask[ch]) fb.color8[(static_cast<size_t>(y) * fb.width + x) * 4 + ch] = px[ch];
+      fb.fillColor8(x0, y0, x1, y1, px, colorMask);
     } else {
-      const auto& mask = c.colorOps.colorMask;
-      for (int y = y0; y < y1; ++y)
-        for (int x = x0; x < x1; ++x)
-          for (int ch = 0; ch < 4; ++ch)
-            if (mask[ch]) fb.colorF[(static_cast<size_t>(y) * fb.width + x) * 4 + ch] = c.clearColor[ch];
+      const float px[4] = {c.clearColor[0], c.clearColor[1], c.clearColor[2], c.clearColor[3]};
+      fb.fillColorF(x0, y0, x1, y1, px, colorMask);
     }
   }
-  if ((mask & GL_DEPTH_BUFFER_BIT) && fb.hasDepth() && c.depth.writeMask) {
-    const uint32_t z = fb.depthBits == 16 ? mesa::clearDepthZ16(c.depth.clear) : mesa::clearDepthZ24(c.depth.clear);
-    for (int y = y0; y < y1; ++y) std::fill_n(&fb.depth[static_cast<size_t>(y) * fb.width + x0], x1 - x0, z);
-  }
+  if ((mask & GL_DEPTH_BUFFER_BIT) && fb.hasDepth() && c.depth.writeMask)
+    fb.fillDepth(x0, y0, x1, y1, fb.depthBits == 16 ? mesa::clearDepthZ16(c.depth.clear) : mesa::clearDepthZ24(c.depth.clear));
 }
 
 void Context::exec_Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {

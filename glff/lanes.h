@@ -59,6 +59,7 @@ struct Scalar {
   [[gnu::always_inline]] static U asUnsigned(I i) { return static_cast<U>(i); }
   [[gnu::always_inline]] static F toFloat(I i) { return static_cast<F>(i); }
   [[gnu::always_inline]] static I truncate(F x) { return static_cast<I>(x); }
+  [[gnu::always_inline]] static U selectU(M m, U a, U b) { return m ? a : b; }
   template <bool Fma>
   [[gnu::always_inline]] static F fmuladd(F a, F b, F c) {
     if constexpr (Fma) return __builtin_fmaf(a, b, c);
@@ -95,6 +96,7 @@ struct VectorLanes {
   [[gnu::always_inline]] static U asUnsigned(I i) { return (U)i; }
   [[gnu::always_inline]] static F toFloat(I i) { return __builtin_convertvector(i, F); }
   [[gnu::always_inline]] static I truncate(F x) { return __builtin_convertvector(x, I); }  // cvttps2dq
+  [[gnu::always_inline]] static U selectU(M m, U a, U b) { return m ? a : b; }
 };
 
 #if defined(__AVX2__) && defined(__FMA__)
@@ -105,6 +107,16 @@ typedef uint32_t U8 __attribute__((vector_size(32)));
 struct Avx2 : VectorLanes<8, F8, I8, U8> {
   [[gnu::always_inline]] static F sqrt(F x) { return _mm256_sqrt_ps(x); }
   [[gnu::always_inline]] static F floorClamped(F x) { return _mm256_floor_ps(x); }
+  // cvtps2dq: round to nearest even in the default MXCSR, INT_MIN out of range (mesa::iroundEven).
+  [[gnu::always_inline]] static I roundEven(F x) { return (I)_mm256_cvtps_epi32(x); }
+  // Loads and stores of the lanes in m only: the others are neither read nor written (vpmaskmovd),
+  // so a run's last group touches no pixel outside the run.
+  [[gnu::always_inline]] static U maskLoad(const uint32_t* p, M m) {
+    return (U)_mm256_maskload_epi32(reinterpret_cast<const int*>(p), (__m256i)m);
+  }
+  [[gnu::always_inline]] static void maskStore(uint32_t* p, M m, U v) {
+    _mm256_maskstore_epi32(reinterpret_cast<int*>(p), (__m256i)m, (__m256i)v);
+  }
   template <bool Fma>
   [[gnu::always_inline]] static F fmuladd(F a, F b, F c) {
     if constexpr (Fma) return _mm256_fmadd_ps(a, b, c);
@@ -121,6 +133,7 @@ typedef uint32_t U16 __attribute__((vector_size(64)));
 struct Avx512 : VectorLanes<16, F16, I16, U16> {
   [[gnu::always_inline]] static F sqrt(F x) { return _mm512_sqrt_ps(x); }
   [[gnu::always_inline]] static F floorClamped(F x) { return _mm512_floor_ps(x); }
+  [[gnu::always_inline]] static I roundEven(F x) { return (I)_mm512_cvtps_epi32(x); }
   template <bool Fma>
   [[gnu::always_inline]] static F fmuladd(F a, F b, F c) {
     if constexpr (Fma) return _mm512_fmadd_ps(a, b, c);

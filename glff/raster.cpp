@@ -12,6 +12,7 @@
 
 #include "mesa_rules.h"
 #include "raster.h"
+#include "raster_span.h"
 
 namespace glff {
 
@@ -124,15 +125,6 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
 
 namespace {
 
-// One interpolated quantity: value(px, py) = fma(dady, py, fma(dadx, px, a0)) at pixel centres.
-struct Plane {
-  float a0, dadx, dady;
-  template <bool Fma>
-  float at(float px, float py) const {
-    return mesa::fmuladdT<Fma>(dady, py, mesa::fmuladdT<Fma>(dadx, px, a0));
-  }
-};
-
 // calc_coef4 (lp_state_setup.c): plain float multiplies and subtractions, no FMA.
 struct PlaneSetup {
   float x0, y0, dx01s, dy01s, dx20s, dy20s;
@@ -214,35 +206,54 @@ template <bool Fma>
   ps.dx01s = dx01 * ooa;
   ps.dy01s = dy01 * ooa;
 
-  const Plane zPlane = ps.plane(v[0]->win[2], v[1]->win[2], v[2]->win[2]);
+  // The planes, and what the span shader needs besides (raster_span.h).
+  SpanSetup sp;
+  sp.z = ps.plane(v[0]->win[2], v[1]->win[2], v[2]->win[2]);
   const int primary = face ? kBackPrimary : kFrontPrimary;
   const int secondary = face ? kBackSecondary : kFrontSecondary;
   const int channels = rs.colorSum ? 7 : 4;
   auto attr = [&](const ClipVertex* p, int ch) {
     return ch < 4 ? p->color[primary][ch] : p->color[secondary][ch - 4];
   };
-  Plane colorPlanes[7];
-  Plane wPlane{}, fogPlane{};
-  float constColor[7];  // flat shading's provoking colour, or the constant current colour
+  Plane fogPlane{};
   // Perspective-correct attributes: planes of a * (1/w), divided by the 1/w plane per pixel. The fog
-  // coordinate is one whatever the shade model.
+  // coordinate is one whatever the shade model. constColor: flat shading's provoking colour, or
+  // the constant current colour.
   const bool interpolated = !rs.flat && !rs.constantColor;
   const bool perspective = interpolated || rs.fog;
-  if (perspective) wPlane = ps.plane(v[0]->win[3], v[1]->win[3], v[2]->win[3]);
+  sp.w = perspective ? ps.plane(v[0]->win[3], v[1]->win[3], v[2]->win[3]) : Plane{};
   if (rs.constantColor) {
-    std::copy(rs.currentColor, rs.currentColor + 4, constColor);
+    std::copy(rs.currentColor, rs.currentColor + 4, sp.constColor);
   } else if (rs.flat) {
-    for (int ch = 0; ch < channels; ++ch) constColor[ch] = attr(&provoking, ch);
+    for (int ch = 0; ch < channels; ++ch) sp.constColor[ch] = attr(&provoking, ch);
   } else {
     for (int ch = 0; ch < channels; ++ch)
-      colorPlanes[ch] = ps.plane(attr(v[0], ch) * v[0]->win[3], attr(v[1], ch) * v[1]->win[3],
-                                 attr(v[2], ch) * v[2]->win[3]);
+      sp.color[ch] = ps.plane(attr(v[0], ch) * v[0]->win[3], attr(v[1], ch) * v[1]->win[3],
+                              attr(v[2], ch) * v[2]->win[3]);
   }
   if (rs.fog) fogPlane = ps.plane(v[0]->fog * v[0]->win[3], v[1]->fog * v[1]->win[3], v[2]->fog * v[2]->win[3]);
   // Polygon offset, computed by setup and added to every fragment's z.
   const float zOffset =
       rs.setupOffset ? mesa::setupDepthOffset(v[0]->win, v[1]->win, v[2]->win, ooa, rs.offsetFactor, rs.offsetUnits)
                      : 0.0f;
+  // Runs of kSpanMin pixels or more go to the span shader where the state allows it.
+  constexpr int kSpanMin = 4;
+  static const SpanShader kSpanShader = hostVertexIsa() >= VertexIsa::Avx2 ? spanShaderAvx2(Fma) : nullptr;
+  const SpanShader span = kSpanShader && spanShadable(rs) ? kSpanShader : nullptr;
+  if (span) {
+    sp.interpolated = interpolated;
+    sp.perspective = perspective;
+    sp.colorSum = rs.colorSum;
+    sp.offset = rs.setupOffset;
+    sp.zOffset = zOffset;
+    sp.depthTest = rs.depthTest;
+    sp.depthWrite = rs.depthWrite;
+    sp.depthFunc = rs.depthFunc;
+    sp.depthBits = rs.fb->depthBits;
+    sp.width = rs.fb->width;
+    sp.color8 = rs.fb->color8.data();
+    sp.depth = rs.fb->depth.data();
+  }
 
   mesa::DenormalMode::set(true);  // lp_rast runs fragments with FTZ/DAZ
   const int64_t one = mesa::kFixedOne;
@@ -260,27 +271,29 @@ template <bool Fma>
       r2 -= step2;
       ++px;
     }
-    const int start = px;
+    int x = px;
     while (px < bx1 && r0 > 0 && r1 > 0 && r2 > 0) {
       r0 -= step0;
       r1 -= step1;
       r2 -= step2;
       ++px;
     }
-    for (int x = start; x < px; ++x) {
+    if (span && px - x >= kSpanMin) x = span(sp, py, x, px);
+    // The general path: every state, and what the span shader left.
+    for (; x < px; ++x) {
       if (rs.polyStipple && !rs.stippleKeeps(x, py)) continue;
       Fragment f;
       f.x = x;
       f.y = py;
       const float fx = static_cast<float>(x), fy = static_cast<float>(py);
-      f.z = zPlane.at<Fma>(fx, fy);
+      f.z = sp.z.at<Fma>(fx, fy);
       if (rs.setupOffset) f.z = f.z + zOffset;
-      const float rw = perspective ? 1.0f / wPlane.at<Fma>(fx, fy) : 0.0f;
+      const float rw = perspective ? 1.0f / sp.w.at<Fma>(fx, fy) : 0.0f;
       float col[7];
       if (!interpolated) {
-        std::copy(constColor, constColor + channels, col);
+        std::copy(sp.constColor, sp.constColor + channels, col);
       } else {
-        for (int ch = 0; ch < channels; ++ch) col[ch] = colorPlanes[ch].at<Fma>(fx, fy) * rw;
+        for (int ch = 0; ch < channels; ++ch) col[ch] = sp.color[ch].at<Fma>(fx, fy) * rw;
       }
       const float fogCoord = rs.fog ? fogPlane.at<Fma>(fx, fy) * rw : 0.0f;
       shadeFragment<Fma>(rs, col, fogCoord, f.color);

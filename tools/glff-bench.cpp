@@ -3,13 +3,17 @@
 //
 //   glff-bench [--repeat N] [--size WxH] SCENE.scene|DIR ...   scene files: the median render time
 //                                    (GL calls to glFinish) and total (context creation to teardown)
-//   glff-bench --workloads [--repeat N] [--tiny-dir DIR]        the workloads of docs/performance.md:
+//   glff-bench --workloads [--repeat N] [--tiny-dir DIR] [--csv FILE]  the workloads of docs/performance.md:
 //     heavy-arrays     640 k lit triangles, 8 positional lights, 1024x768, glDrawElements
 //     heavy-immediate  the same, glNormal3fv/glVertex3fv per vertex
 //     warm-frames      a lit 20 k-triangle sphere from arrays, 512x512, 100 frames in one context:
 //                      the first frame and the median of the others
 //     tiny-process     glff-tiny-mesa and glff-tiny-glff (tools/tiny.c) as whole processes: wall
 //                      time and peak memory
+//   glff-bench --scaling FILE.csv [--repeat N]   how the cost of a lit frame from arrays grows with
+//                      vertices, lights, resolution and glff's raster threads (steady frames: the
+//                      median of the frames after the first), for tools/performance_report.py
+//   --threads N        glff's raster threads (GLFF_NUM_THREADS); Mesa keeps its own default
 #include <algorithm>
 #include <cstdio>
 #include <cstdlib>
@@ -26,6 +30,8 @@
 #include <chrono>
 
 #include "backends.h"
+#include "pipeline.h"
+#include "raster_threads.h"
 #include "scene.h"
 #include "scene_replay.h"
 #include "workloads.h"
@@ -100,8 +106,29 @@ bool runChild(const std::string& exe, double& ms, double& mb) {
   return true;
 }
 
-int workloads(int repeat, const std::string& tinyDir) {
+// What glff runs with: raster threads, the vertex stage's instruction set, FMA.
+std::string glffDescription() {
+  return std::to_string(glff::rasterThreadCount()) + " raster threads, vertex stage " +
+         glff::vertexIsaName(glff::hostVertexIsa()) + (glff::mesa::hostHasFma() ? " with FMA" : " without FMA");
+}
+
+FILE* openCsv(const std::string& path) {
+  if (path.empty()) return nullptr;
+  FILE* f = std::fopen(path.c_str(), "w");
+  if (!f) std::fprintf(stderr, "glff-bench: cannot write %s\n", path.c_str());
+  return f;
+}
+
+int workloads(int repeat, const std::string& tinyDir, const std::string& csvPath) {
   std::printf("reference: %s; medians of %d runs\n", mesaDescription().c_str(), repeat);
+  std::printf("glff: %s\n", glffDescription().c_str());
+  FILE* csv = openCsv(csvPath);
+  if (!csvPath.empty() && !csv) return 2;
+  if (csv) std::fprintf(csv, "workload,unit,mesa,glff\n");
+  auto row = [&](const char* name, double mesa, double glff, const char* unit = "ms") {
+    ::row(name, mesa, glff, unit);
+    if (csv) std::fprintf(csv, "%s,%s,%.4f,%.4f\n", name, unit, mesa, glff);
+  };
   std::printf("%-44s %10s %10s %9s\n", "workload", "Mesa", "glff", "ratio");
   const glff::bench::Mesh big = glff::bench::sphereMesh(400, 800);
   RenderSettings rs;
@@ -150,6 +177,55 @@ int workloads(int repeat, const std::string& tinyDir) {
   }
   row("tiny-process, wall time", median(mt), median(gt));
   row("tiny-process, peak memory", median(mm), median(gm), "MB");
+  if (csv) std::fclose(csv);
+  return 0;
+}
+
+// One steady frame of a lit sphere from arrays: the median over `repeat` contexts of the median of
+// frames 2..4 of each.
+template <class Render>
+double steadyFrame(Render render, const glff::bench::Mesh& m, int size, int lights, int repeat) {
+  std::vector<double> runs;
+  for (int r = 0; r < repeat; ++r) {
+    std::vector<double> t;
+    render([&](auto& gl) {
+      for (int f = 0; f < 4; ++f) {
+        const auto t0 = std::chrono::steady_clock::now();
+        glff::bench::litState(gl, size, size, lights);
+        glff::bench::drawMesh(gl, m, false);
+        gl.Finish();
+        if (f) t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count());
+      }
+    });
+    runs.push_back(median(t));
+  }
+  return median(runs);
+}
+
+// The scaling experiments, as CSV rows experiment,x,backend,ms.
+int scaling(const std::string& csvPath, int repeat) {
+  FILE* csv = openCsv(csvPath);
+  if (!csv) return 2;
+  std::printf("reference: %s; glff: %s\n", mesaDescription().c_str(), glffDescription().c_str());
+  std::fprintf(csv, "experiment,x,backend,ms\n");
+  auto measure = [&](const char* experiment, double x, const glff::bench::Mesh& m, int size, int lights) {
+    RenderSettings rs;
+    rs.width = rs.height = size;
+    const double mesa = steadyFrame([&](auto body) { renderMesa(rs, [&](MesaGL& gl) { body(gl); }); }, m, size, lights, repeat);
+    const double glff = steadyFrame([&](auto body) { renderGlff(rs, [&](glff::Context& gl) { body(gl); }); }, m, size, lights, repeat);
+    std::fprintf(csv, "%s,%g,mesa,%.4f\n%s,%g,glff,%.4f\n", experiment, x, mesa, experiment, x, glff);
+    std::fflush(csv);
+    std::printf("%-12s %10g  Mesa %9.3f ms  glff %9.3f ms  %6.2fx\n", experiment, x, mesa, glff, mesa / glff);
+  };
+  // Vertices: spheres of about 1e3 to 1e6 distinct vertices (two triangles per vertex), 8 lights.
+  for (int k : {32, 100, 316, 1000}) {
+    const glff::bench::Mesh m = glff::bench::sphereMesh(2 * k, k / 2);
+    measure("vertices", static_cast<double>(m.xyz.size() / 3), m, 512, 8);
+  }
+  const glff::bench::Mesh mid = glff::bench::sphereMesh(200, 100);  // 40 k triangles
+  for (int lights = 0; lights <= 8; lights += 2) measure("lights", lights, mid, 512, lights);
+  for (int size : {256, 512, 1024, 2048, 4096}) measure("resolution", size, mid, size, 8);
+  std::fclose(csv);
   return 0;
 }
 
@@ -158,12 +234,20 @@ int workloads(int repeat, const std::string& tinyDir) {
 int main(int argc, char** argv) {
   int repeat = 7, width = 0, height = 0;
   bool runWorkloads = false;
+  std::string csvPath, scalingPath;
   std::string tinyDir = fs::path(argv[0]).parent_path().string();
   std::vector<std::string> files;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--workloads") {
       runWorkloads = true;
+    } else if (a == "--csv" && i + 1 < argc) {
+      csvPath = argv[++i];
+    } else if (a == "--scaling" && i + 1 < argc) {
+      scalingPath = argv[++i];
+    } else if (a == "--threads" && i + 1 < argc) {
+      // Read once, at the first draw: set before any context exists.
+      setenv("GLFF_NUM_THREADS", argv[++i], 1);
     } else if (a == "--tiny-dir" && i + 1 < argc) {
       tinyDir = argv[++i];
     } else if (a == "--repeat" && i + 1 < argc) {
@@ -175,11 +259,15 @@ int main(int argc, char** argv) {
     } else if (fs::exists(a)) {
       files.push_back(a);
     } else {
-      std::fprintf(stderr, "usage: glff-bench [--repeat N] [--size WxH] SCENE.scene|DIR ... | glff-bench --workloads\n");
+      std::fprintf(stderr,
+                   "usage: glff-bench [--threads N] [--repeat N] [--size WxH] SCENE.scene|DIR ...\n"
+                   "       glff-bench [--threads N] --workloads [--repeat N] [--tiny-dir DIR] [--csv FILE]\n"
+                   "       glff-bench [--threads N] --scaling FILE.csv [--repeat N]\n");
       return 2;
     }
   }
-  if (runWorkloads) return workloads(repeat, tinyDir.empty() ? "." : tinyDir);
+  if (runWorkloads) return workloads(repeat, tinyDir.empty() ? "." : tinyDir, csvPath);
+  if (!scalingPath.empty()) return scaling(scalingPath, repeat);
   std::sort(files.begin(), files.end());
   std::printf("reference: %s; medians of %d runs\n", mesaDescription().c_str(), repeat);
   std::printf("%-56s %10s %10s %7s %10s %10s %7s\n", "scene", "Mesa ms", "glff ms", "ratio", "Mesa tot", "glff tot",
