@@ -27,7 +27,8 @@ uint32_t rasterThreadMinVertices() {
 }
 
 RasterThreads::RasterThreads(int threads) : banded_(threads), consumed_(threads, 0) {
-  for (uint64_t i = 0; i < kRing; ++i) ring_.push_back(std::make_unique<Chunk>());
+  // Default-initialised: the commands are written before they are read (no 1.3 MB memset).
+  for (uint64_t i = 0; i < kRing; ++i) ring_.push_back(std::unique_ptr<Chunk>(new Chunk));
   for (int t = 0; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
 }
 
