@@ -69,6 +69,8 @@ target_include_directories(glff_osmesa PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/glff 
   $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/glff-osmesa>)
 set_target_properties(glff_osmesa PROPERTIES OUTPUT_NAME glff-osmesa VERSION ${PROJECT_VERSION} SOVERSION 0
   EXPORT_NAME osmesa)
+target_link_options(glff_osmesa PRIVATE "LINKER:--version-script=${CMAKE_CURRENT_SOURCE_DIR}/cmake/glff-osmesa.map")
+set_target_properties(glff_osmesa PROPERTIES LINK_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/cmake/glff-osmesa.map)
 
 # --- install: libraries, headers, pkg-config and a CMake package ---
 install(TARGETS glff glff_osmesa EXPORT glffTargets

@@ -28,3 +28,15 @@ if(GLFF_BUILD_TESTS)
   add_test(NAME accuracy_tool_smoke COMMAND glff-accuracy --repeat 1 --only 01-lambert --json
     ${CMAKE_BINARY_DIR}/accuracy-smoke.json ${CMAKE_SOURCE_DIR}/conformance/scenes)
 endif()
+
+# Microbenchmarks of the stages (Google Benchmark). -O3 -fno-math-errno let the plain reference
+# loop vectorise as a hand-written loop would; glff's own code keeps the library's flags.
+find_package(benchmark REQUIRED)
+add_executable(glff-stage-bench stage_bench.cpp)
+target_link_libraries(glff-stage-bench PRIVATE glff_objects benchmark::benchmark)
+set_source_files_properties(stage_bench.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno-math-errno")
+if(GLFF_BUILD_TESTS)
+  # Benchmark smoke: the tools run end to end (they must run, not meet a time).
+  add_test(NAME stage_bench_smoke COMMAND glff-stage-bench --benchmark_min_time=0.01 --benchmark_filter=Lighting/1/8/0|Raster|Clear/512)
+  add_test(NAME bench_workloads_smoke COMMAND glff-bench --workloads --repeat 1 --tiny-dir ${CMAKE_CURRENT_BINARY_DIR})
+endif()

@@ -127,7 +127,7 @@ int workloads(int repeat, const std::string& tinyDir, const std::string& csvPath
   if (csv) std::fprintf(csv, "workload,unit,mesa,glff\n");
   auto row = [&](const char* name, double mesa, double glff, const char* unit = "ms") {
     ::row(name, mesa, glff, unit);
-    if (csv) std::fprintf(csv, "%s,%s,%.4f,%.4f\n", name, unit, mesa, glff);
+    if (csv) std::fprintf(csv, "\"%s\",%s,%.4f,%.4f\n", name, unit, mesa, glff);
   };
   std::printf("%-44s %10s %10s %9s\n", "workload", "Mesa", "glff", "ratio");
   const glff::bench::Mesh big = glff::bench::sphereMesh(400, 800);
