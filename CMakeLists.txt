@@ -40,14 +40,18 @@ target_include_directories(glff_options INTERFACE
 set(GLFF_SOURCES
   glff/api_arrays.cpp glff/api_attrib.cpp glff/api_fog.cpp glff/api_get.cpp glff/api_matrix.cpp glff/api_readpixels.cpp
   glff/api_state.cpp glff/api_stipple.cpp glff/api_vertex.cpp glff/clip.cpp glff/context.cpp
-  glff/framebuffer.cpp glff/lighting.cpp glff/lighting_avx2.cpp glff/lighting_avx512.cpp glff/matrix.cpp glff/mesa_rules.cpp
+  glff/framebuffer.cpp glff/lighting.cpp glff/vertex_avx2.cpp glff/vertex_avx512.cpp glff/matrix.cpp glff/mesa_rules.cpp
   glff/pipeline.cpp glff/raster.cpp glff/raster_avx2.cpp glff/raster_points_lines.cpp glff/raster_threads.cpp glff/transform.cpp
   glff/unimplemented.cpp glff/validate.cpp glff/api_dispatch.cpp glff/display_list.cpp glff/vbo_exec.cpp)
 add_library(glff_objects OBJECT ${GLFF_SOURCES})
-# The per-instruction-set objects of the vertex stage (lanes.h); elsewhere they compile to stubs.
+# The per-instruction-set objects of the vertex stage and the span shader (lanes.h); elsewhere they
+# compile to stubs. Always optimised, Debug builds too: at -O0 the inline helpers they share with
+# the rest of the library would be emitted in them, compiled for AVX, and the linker could pick
+# those copies for the whole library (isa_objects checks that nothing but the entry points is
+# defined there).
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64|i.86")
-  set_source_files_properties(glff/lighting_avx2.cpp glff/raster_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma")
-  set_source_files_properties(glff/lighting_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f")
+  set_source_files_properties(glff/vertex_avx2.cpp glff/raster_avx2.cpp PROPERTIES COMPILE_OPTIONS "-mavx2;-mfma;-O2")
+  set_source_files_properties(glff/vertex_avx512.cpp PROPERTIES COMPILE_OPTIONS "-mavx512f;-O2")
 endif()
 target_link_libraries(glff_objects PUBLIC glff_options)
 target_include_directories(glff_objects PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/glff)

@@ -66,7 +66,15 @@ add_test(NAME scene/random-seeds-1-40
 
 # The same corpus and generated scenes with every draw rasterized by 2 and by 4 raster threads
 # (raster_threads.h): identical to llvmpipe as with one.
-foreach(threads 2 4)
+# Under the sanitizers, 2 threads and the scalar ISA only (each run costs ten times as much there).
+if(CMAKE_CXX_FLAGS MATCHES "sanitize")
+  set(GLFF_THREAD_COUNTS 2)
+  set(GLFF_LOWER_ISAS scalar)
+else()
+  set(GLFF_THREAD_COUNTS 2 4)
+  set(GLFF_LOWER_ISAS scalar avx2)
+endif()
+foreach(threads ${GLFF_THREAD_COUNTS})
   add_test(NAME corpus_threads_${threads}
     COMMAND glff-diff --quiet --no-images -j 1 --out ${CMAKE_BINARY_DIR}/threads-${threads} --random 40 --seed 1 ${GLFF_SCENE_DIR})
   set_tests_properties(corpus_threads_${threads} PROPERTIES
@@ -75,7 +83,7 @@ endforeach()
 
 # The same with the vertex stage and the span shader on each instruction set glff dispatches to
 # below the host's best (GLFF_ISA; lanes.h): scalar, and AVX2 where the host has AVX-512.
-foreach(isa scalar avx2)
+foreach(isa ${GLFF_LOWER_ISAS})
   add_test(NAME corpus_isa_${isa}
     COMMAND glff-diff --quiet --no-images -j 1 --out ${CMAKE_BINARY_DIR}/isa-${isa} --random 40 --seed 1 ${GLFF_SCENE_DIR})
   set_tests_properties(corpus_isa_${isa} PROPERTIES ENVIRONMENT "GLFF_ISA=${isa}")

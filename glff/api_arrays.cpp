@@ -312,6 +312,7 @@ void drawIndexed(ContextImpl& c, GLenum mode, GLsizei count, GLenum type, const 
   beginArrayDraw(c, mode, true);
   VertexBatch& b = c.batch;
   b.element.resize(b.size());
+  b.element.reserve(b.size() + static_cast<size_t>(count));
   int64_t lo = INT64_MAX, hi = -1;
   for (GLsizei k = 0; k < count; ++k) {
     const int64_t e = elementIndex(type, indices, k);
@@ -323,6 +324,7 @@ void drawIndexed(ContextImpl& c, GLenum mode, GLsizei count, GLenum type, const 
   if (b.size() == 0 && hi - lo < 4 * static_cast<int64_t>(count) + 65536) {
     std::vector<uint32_t>& slotOf = c.elementSlots;
     slotOf.assign(static_cast<size_t>(hi - lo + 1), ~0u);
+    b.reserve(static_cast<size_t>(std::min<int64_t>(count, hi - lo + 1)));
     b.ref.resize(static_cast<size_t>(count));
     for (GLsizei k = 0; k < count; ++k) {
       uint32_t& slot = slotOf[b.element[k] - lo];
@@ -334,6 +336,7 @@ void drawIndexed(ContextImpl& c, GLenum mode, GLsizei count, GLenum type, const 
     }
     b.prims.back().count = static_cast<uint32_t>(count);
   } else {
+    b.reserve(b.size() + static_cast<size_t>(count));
     for (GLsizei k = 0; k < count; ++k) emitVertex(c, s, b.element[b.element.size() - count + k]);
   }
   endArrayDraw(c, s);
@@ -692,6 +695,7 @@ void Context::exec_DrawArrays(GLenum mode, GLint first, GLsizei count) {
   // (out-of-bounds fetches), the others read normally (checked against OSMesa).
   warnPrimitiveRestart(c);
   beginArrayDraw(c, mode, false);
+  c.batch.reserve(c.batch.size() + static_cast<size_t>(count));
   for (int64_t i = first; i < int64_t(first) + count; ++i) emitVertex(c, s, i, i < 0);
   endArrayDraw(c, s);
 }

@@ -1,9 +1,9 @@
 // Lanes: the vertex stage's arithmetic over W vertices at once. The kernels (lighting_kernel.h) and
 // llvmpipe's approximations (mesa_rules.h) are written once over a lane type L and compiled for
 //
-//   lanes::Scalar   one vertex, any x86-64 (and the general path)        lighting.cpp
-//   lanes::Avx2     8 vertices, AVX2 + FMA                               lighting_avx2.cpp
-//   lanes::Avx512   16 vertices, AVX-512F                                lighting_avx512.cpp
+//   lanes::Scalar   one vertex, any x86-64 (and the general path)  lighting.cpp, transform.cpp
+//   lanes::Avx2     8 vertices, AVX2 + FMA                         vertex_avx2.cpp (raster_avx2.cpp: 8 pixels)
+//   lanes::Avx512   16 vertices, AVX-512F                          vertex_avx512.cpp
 //
 // Every operation is the IEEE operation of the scalar code on each lane (no estimate, no
 // reassociation), so each lane gives the bits the scalar kernel gives for that vertex: the per-ISA
@@ -60,6 +60,9 @@ struct Scalar {
   [[gnu::always_inline]] static F toFloat(I i) { return static_cast<F>(i); }
   [[gnu::always_inline]] static I truncate(F x) { return static_cast<I>(x); }
   [[gnu::always_inline]] static U selectU(M m, U a, U b) { return m ? a : b; }
+  [[gnu::always_inline]] static M notMask(M m) { return !m; }
+  [[gnu::always_inline]] static U maskBits(M m, uint32_t bit) { return m ? bit : 0u; }
+  [[gnu::always_inline]] static void storeU(uint32_t* p, U v) { *p = v; }
   template <bool Fma>
   [[gnu::always_inline]] static F fmuladd(F a, F b, F c) {
     if constexpr (Fma) return __builtin_fmaf(a, b, c);
@@ -97,6 +100,9 @@ struct VectorLanes {
   [[gnu::always_inline]] static F toFloat(I i) { return __builtin_convertvector(i, F); }
   [[gnu::always_inline]] static I truncate(F x) { return __builtin_convertvector(x, I); }  // cvttps2dq
   [[gnu::always_inline]] static U selectU(M m, U a, U b) { return m ? a : b; }
+  [[gnu::always_inline]] static M notMask(M m) { return ~m; }
+  [[gnu::always_inline]] static U maskBits(M m, uint32_t bit) { return (U)m & bit; }
+  [[gnu::always_inline]] static void storeU(uint32_t* p, U v) { std::memcpy(p, &v, sizeof v); }
 };
 
 #if defined(__AVX2__) && defined(__FMA__)

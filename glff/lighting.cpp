@@ -178,12 +178,21 @@ bool vertexIsaSupported(VertexIsa isa) {
   switch (isa) {
     case VertexIsa::Scalar: return true;
     case VertexIsa::Avx2:
-      return lightKernelsAvx2(false) && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
+      return vertexKernelsAvx2(false) && __builtin_cpu_supports("avx2") && __builtin_cpu_supports("fma");
     case VertexIsa::Avx512:
-      return lightKernelsAvx512(false) && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma");
+      return vertexKernelsAvx512(false) && __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("fma");
   }
 #endif
   return isa == VertexIsa::Scalar;
+}
+
+const VertexKernels* vertexKernels(VertexIsa isa) {
+  const bool fma = mesa::hostHasFma();
+  switch (isa) {
+    case VertexIsa::Avx2: return vertexKernelsAvx2(fma);
+    case VertexIsa::Avx512: return vertexKernelsAvx512(fma);
+    default: return nullptr;
+  }
 }
 
 const char* vertexIsaName(VertexIsa isa) {
@@ -203,10 +212,9 @@ void lightVerticesWith(VertexIsa isa, const DerivedState& ds, const VertexBatch&
   size_t done = 0;
   if (ds.precision != Precision::Fast && isa != VertexIsa::Scalar) {
     // Whole groups of lanes in the vector kernel, the rest in the scalar one: the same bits.
-    const LightRangeKernel* table = isa == VertexIsa::Avx512 ? lightKernelsAvx512(fma) : lightKernelsAvx2(fma);
-    const size_t w = isa == VertexIsa::Avx512 ? 16 : 8;
-    done = n - n % w;
-    if (done) table[bits](ds, in, out, 0, done);
+    const VertexKernels* k = vertexKernels(isa);
+    done = n - n % static_cast<size_t>(k->lanes);
+    if (done) k->light[bits](ds, in, out, 0, done);
   }
   const auto& table = ds.precision == Precision::Fast ? kFastKernels : kKernels;
   if (done < n) table[fma ? 1 : 0][bits](ds, in, out, done, n);

@@ -2,6 +2,8 @@
 #pragma once
 
 #include <cstdint>
+#include <memory>
+#include <utility>
 #include <vector>
 
 #include "validate.h"
@@ -11,15 +13,39 @@ namespace glff {
 // Colour slots a vertex carries out of lighting (gallium COL0, COL1, BFC0, BFC1).
 enum ColorSlot { kFrontPrimary = 0, kFrontSecondary = 1, kBackPrimary = 2, kBackSecondary = 3 };
 
+// An allocator whose value-less construct leaves the element uninitialised: the vertex stage
+// writes every output before any stage reads it, and zero-filling the arrays first cost more than
+// the vertex stage itself on a first frame.
+template <class T>
+struct UninitAllocator : std::allocator<T> {
+  template <class U>
+  struct rebind {
+    using other = UninitAllocator<U>;
+  };
+  UninitAllocator() = default;
+  template <class U>
+  UninitAllocator(const UninitAllocator<U>&) {}
+  template <class U>
+  void construct(U* p) {
+    ::new (static_cast<void*>(p)) U;
+  }
+  template <class U, class... Args>
+  void construct(U* p, Args&&... args) {
+    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
+  }
+};
+template <class T>
+using OutputArray = std::vector<T, UninitAllocator<T>>;
+
 // Per-vertex results of the transform and lighting stages, one array per component.
 struct VertexOutputs {
-  std::vector<float> clip[4];   // clip coordinates x, y, z, w
-  std::vector<float> win[4];    // window x, y (gallium, y down), z, and 1/w
-  std::vector<uint32_t> mask;   // clip mask (generate_clipmask bits, clip.cpp)
-  std::vector<float> pos[3];    // lighting-space vertex position (only when lighting needs it)
-  std::vector<float> nrm[3];    // lighting-space normal (only when lighting)
-  std::vector<float> color[4][4];  // [ColorSlot][r,g,b,a], clamped to [0,1]
-  std::vector<float> fog;          // the fog coordinate the fragment stage interpolates (with fog on)
+  OutputArray<float> clip[4];   // clip coordinates x, y, z, w
+  OutputArray<float> win[4];    // window x, y (gallium, y down), z, and 1/w
+  OutputArray<uint32_t> mask;   // clip mask (generate_clipmask bits, clip.cpp)
+  OutputArray<float> pos[3];    // lighting-space vertex position (only when lighting needs it)
+  OutputArray<float> nrm[3];    // lighting-space normal (only when lighting)
+  OutputArray<float> color[4][4];  // [ColorSlot][r,g,b,a], clamped to [0,1]
+  OutputArray<float> fog;          // the fog coordinate the fragment stage interpolates (with fog on)
   void resize(size_t n, bool lit, bool fog);
 };
 
@@ -47,26 +73,38 @@ void loadRasterVertex(const VertexOutputs& out, uint32_t i, unsigned slots, Clip
 
 struct RasterState;  // raster.h
 
-void transformVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
-void lightVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
-
 // The instruction sets the vertex stage is compiled for (lanes.h): the best the CPU has, unless
 // GLFF_ISA=scalar|avx2|avx512 asks for less. All give the same bits.
 enum class VertexIsa { Scalar, Avx2, Avx512 };
 VertexIsa hostVertexIsa();
 bool vertexIsaSupported(VertexIsa isa);
 const char* vertexIsaName(VertexIsa isa);
+void transformVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
+void transformVerticesWith(VertexIsa isa, const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
+void lightVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
+void lightVerticesGeneral(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
 void lightVerticesWith(VertexIsa isa, const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
 
-// A lighting kernel over vertices [begin, end) of the batch; the per-ISA objects' tables of them,
-// [fma][lighting key bits] (lighting_kernel.h), null where the object was not built.
+// The vertex stage's kernels over vertices [begin, end) of the batch, and the per-ISA objects'
+// sets of them (vertex_avx2.cpp, vertex_avx512.cpp), null where the object was not built.
 using LightRangeKernel = void (*)(const DerivedState&, const VertexBatch&, VertexOutputs&, size_t, size_t);
-const LightRangeKernel* lightKernelsAvx2(bool fma);
-const LightRangeKernel* lightKernelsAvx512(bool fma);
-void lightVerticesGeneral(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
+using TransformRangeKernel = void (*)(const DerivedState&, const VertexBatch&, VertexOutputs&, size_t, size_t);
+using ViewportRangeKernel = void (*)(const DerivedState&, VertexOutputs&, size_t, size_t);
+struct VertexKernels {
+  int lanes;
+  const LightRangeKernel* light;  // [lighting key bits] (lighting_kernel.h staticKeyBits)
+  TransformRangeKernel transform;
+  ViewportRangeKernel viewport;
+};
+const VertexKernels* vertexKernelsAvx2(bool fma);
+const VertexKernels* vertexKernelsAvx512(bool fma);
+// The host's kernels for `isa`, null for VertexIsa::Scalar.
+const VertexKernels* vertexKernels(VertexIsa isa);
+
 void clampColors(const DerivedState& ds, VertexOutputs& out, size_t n);
 void fogCoordinates(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
 void viewportAndClipMask(const DerivedState& ds, VertexOutputs& out, size_t n);
+void viewportAndClipMaskWith(VertexIsa isa, const DerivedState& ds, VertexOutputs& out, size_t n);
 
 // Runs the whole pipeline over the pending batch (pipeline.cpp).
 void drawBatch(ContextImpl& ctx);

@@ -302,11 +302,15 @@ TEST(Lighting, SpecialisedKernelsMatchTheGeneralPathBitForBit) {
         fast.resize(b.size(), true, false);
         transformVertices(ds, b, fast);
         lightVerticesWith(isa, ds, b, fast);
-        for (int slot = 0; slot < 4; ++slot)
+        // The slots the key writes (the others are not outputs of this draw).
+        for (int slot = 0; slot < 4; ++slot) {
+          if ((slot & 1) && !ds.key.separateSpecular) continue;
+          if (slot >= kBackPrimary && !ds.key.twoSide) continue;
           for (int ch = 0; ch < 4; ++ch)
             ASSERT_EQ(0, std::memcmp(fast.color[slot][ch].data(), general.color[slot][ch].data(), b.size() * sizeof(float)))
                 << vertexIsaName(isa) << " combo " << combo << " slot " << slot << " channel " << ch << "\n"
                 << ds.key.to_string();
+        }
         ++compared;
       }
     }

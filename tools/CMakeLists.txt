@@ -38,5 +38,7 @@ set_source_files_properties(stage_bench.cpp PROPERTIES COMPILE_OPTIONS "-O3;-fno
 if(GLFF_BUILD_TESTS)
   # Benchmark smoke: the tools run end to end (they must run, not meet a time).
   add_test(NAME stage_bench_smoke COMMAND glff-stage-bench --benchmark_min_time=0.01 --benchmark_filter=Lighting/1/8/0|Raster|Clear/512)
-  add_test(NAME bench_workloads_smoke COMMAND glff-bench --workloads --repeat 1 --tiny-dir ${CMAKE_CURRENT_BINARY_DIR})
+  if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")  # 640 k triangles: minutes under the sanitizers
+    add_test(NAME bench_workloads_smoke COMMAND glff-bench --workloads --repeat 1 --tiny-dir ${CMAKE_CURRENT_BINARY_DIR})
+  endif()
 endif()

@@ -208,7 +208,9 @@ int main(int argc, char** argv) {
   glff::clampColors(ds, out, 1);
   const int slot = back ? glff::kBackPrimary : glff::kFrontPrimary;
   float g[4];
-  for (int k = 0; k < 4; ++k) g[k] = out.color[slot][k].empty() ? 0.0f : out.color[slot][k][0];
+  // The back slot is an output only with two-sided lighting (the arrays are not zeroed).
+  const bool written = !back || ds.key.twoSide;
+  for (int k = 0; k < 4; ++k) g[k] = written ? out.color[slot][k][0] : 0.0f;
   std::printf("\nglff (float, Mesa llvmpipe's arithmetic): %s, alpha %.9g\n", rgb(g).c_str(), g[3]);
   std::printf("  8-bit: (%d, %d, %d, %d); difference from the exact value: %.3g\n", glff::mesa::floatToUnorm8(g[0]),
               glff::mesa::floatToUnorm8(g[1]), glff::mesa::floatToUnorm8(g[2]), glff::mesa::floatToUnorm8(g[3]),
