@@ -6,15 +6,18 @@
 #include <cstdint>
 #include <vector>
 
+#include "stage_arrays.h"
+
 namespace glff {
 
 struct Framebuffer {
   int width = 0;
   int height = 0;
   ColorStorage storage = ColorStorage::Unorm8;
-  std::vector<uint8_t> color8;    // RGBA, 4 bytes a pixel (Unorm8)
-  std::vector<float> colorF;      // RGBA, 4 floats a pixel (Float)
-  std::vector<uint32_t> depth;    // Z in the low depthBits bits
+  // Stage arrays (stage_arrays.h): a large buffer is backed by huge pages.
+  StageArray<uint8_t> color8;    // RGBA, 4 bytes a pixel (Unorm8)
+  StageArray<float> colorF;      // RGBA, 4 floats a pixel (Float)
+  StageArray<uint32_t> depth;    // Z in the low depthBits bits
   int depthBits = 24;
 
   void allocate(int w, int h, ColorStorage s, int zbits);

@@ -6,6 +6,7 @@
 #include <utility>
 #include <vector>
 
+#include "stage_arrays.h"
 #include "validate.h"
 
 namespace glff {
@@ -13,39 +14,15 @@ namespace glff {
 // Colour slots a vertex carries out of lighting (gallium COL0, COL1, BFC0, BFC1).
 enum ColorSlot { kFrontPrimary = 0, kFrontSecondary = 1, kBackPrimary = 2, kBackSecondary = 3 };
 
-// An allocator whose value-less construct leaves the element uninitialised: the vertex stage
-// writes every output before any stage reads it, and zero-filling the arrays first cost more than
-// the vertex stage itself on a first frame.
-template <class T>
-struct UninitAllocator : std::allocator<T> {
-  template <class U>
-  struct rebind {
-    using other = UninitAllocator<U>;
-  };
-  UninitAllocator() = default;
-  template <class U>
-  UninitAllocator(const UninitAllocator<U>&) {}
-  template <class U>
-  void construct(U* p) {
-    ::new (static_cast<void*>(p)) U;
-  }
-  template <class U, class... Args>
-  void construct(U* p, Args&&... args) {
-    ::new (static_cast<void*>(p)) U(std::forward<Args>(args)...);
-  }
-};
-template <class T>
-using OutputArray = std::vector<T, UninitAllocator<T>>;
-
 // Per-vertex results of the transform and lighting stages, one array per component.
 struct VertexOutputs {
-  OutputArray<float> clip[4];   // clip coordinates x, y, z, w
-  OutputArray<float> win[4];    // window x, y (gallium, y down), z, and 1/w
-  OutputArray<uint32_t> mask;   // clip mask (generate_clipmask bits, clip.cpp)
-  OutputArray<float> pos[3];    // lighting-space vertex position (only when lighting needs it)
-  OutputArray<float> nrm[3];    // lighting-space normal (only when lighting)
-  OutputArray<float> color[4][4];  // [ColorSlot][r,g,b,a], clamped to [0,1]
-  OutputArray<float> fog;          // the fog coordinate the fragment stage interpolates (with fog on)
+  StageArray<float> clip[4];   // clip coordinates x, y, z, w
+  StageArray<float> win[4];    // window x, y (gallium, y down), z, and 1/w
+  StageArray<uint32_t> mask;   // clip mask (generate_clipmask bits, clip.cpp)
+  StageArray<float> pos[3];    // lighting-space vertex position (only when lighting needs it)
+  StageArray<float> nrm[3];    // lighting-space normal (only when lighting)
+  StageArray<float> color[4][4];  // [ColorSlot][r,g,b,a], clamped to [0,1]
+  StageArray<float> fog;          // the fog coordinate the fragment stage interpolates (with fog on)
   void resize(size_t n, bool lit, bool fog);
 };
 

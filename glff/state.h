@@ -10,6 +10,8 @@
 #include <string>
 #include <vector>
 
+#include "stage_arrays.h"
+
 #include "matrix.h"
 
 namespace glff {
@@ -251,23 +253,23 @@ struct Primitive {
 };
 
 struct VertexBatch {
-  std::vector<float> x, y, z, w;     // object position
-  std::vector<float> nx, ny, nz;     // object normal
-  std::vector<float> r, g, b, a;     // primary colour
-  std::vector<float> sr, sg, sb;     // secondary colour
-  std::vector<float> fog;            // fog coordinate (glFogCoord)
-  std::vector<uint8_t> edge;         // edge flag
+  StageArray<float> x, y, z, w;     // object position
+  StageArray<float> nx, ny, nz;     // object normal
+  StageArray<float> r, g, b, a;     // primary colour
+  StageArray<float> sr, sg, sb;     // secondary colour
+  StageArray<float> fog;            // fog coordinate (glFogCoord)
+  StageArray<uint8_t> edge;         // edge flag
   // The array element of each vertex of an indexed array draw (glDrawElements), which the draw
   // module's vertex cache shares vertices by (pipeline.cpp); empty for other draws.
-  std::vector<uint32_t> element;
+  StageArray<uint32_t> element;
   // An indexed draw fetches, transforms and lights each array element once: the batch's vertices
   // are the distinct elements, and position k of the primitive stream (what Primitive::start and
   // count count) is batch vertex ref[k]. Empty: position k is vertex k. Lighting is a function of
   // the element alone within one draw, so the bits are those of lighting every position.
-  std::vector<uint32_t> ref;
+  StageArray<uint32_t> ref;
   // Per-vertex material attributes (glMaterial between vertices), for the material bits of
   // ContextImpl::perVertexAttribs; [attribute][component][vertex].
-  std::array<std::array<std::vector<float>, 4>, kMaterialAttribs> mat;
+  std::array<std::array<StageArray<float>, 4>, kMaterialAttribs> mat;
   std::vector<Primitive> prims;
   uint32_t size() const { return static_cast<uint32_t>(x.size()); }
   // Positions of the primitive stream.
