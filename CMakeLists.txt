@@ -44,6 +44,10 @@ set(GLFF_SOURCES
   glff/pipeline.cpp glff/raster.cpp glff/raster_avx2.cpp glff/raster_points_lines.cpp glff/raster_threads.cpp glff/transform.cpp
   glff/unimplemented.cpp glff/validate.cpp glff/api_dispatch.cpp glff/display_list.cpp glff/vbo_exec.cpp)
 add_library(glff_objects OBJECT ${GLFF_SOURCES})
+# Inside the libraries, calls to glff's own functions and to the templates it instantiates bind
+# directly (no PLT): inline functions are hidden, and no exported function is taken to be
+# interposable. (A std::vector push_back through the PLT was 15% of an immediate-mode frame.)
+target_compile_options(glff_objects PRIVATE -fvisibility-inlines-hidden -fno-semantic-interposition)
 # The per-instruction-set objects of the vertex stage and the span shader (lanes.h); elsewhere they
 # compile to stubs. Always optimised, Debug builds too: at -O0 the inline helpers they share with
 # the rest of the library would be emitted in them, compiled for AVX, and the linker could pick

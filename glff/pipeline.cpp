@@ -381,19 +381,22 @@ class Assembler {
   }
 
   void triangle(uint32_t i0, uint32_t i1, uint32_t i2, bool pipeline, unsigned edges, bool reset) {
-    if (!pipeline && raster_.threads) {
-      // llvmpipe's own setup of the vertices as they are: the raster threads read them in place.
-      raster_.threads->batchTriangle(0, slot(i0), slot(i1), slot(i2));
+    if (!pipeline) {
+      // llvmpipe's own setup of the vertices as they are: the raster threads read them in place,
+      // or they are loaded with only what setup reads.
+      if (raster_.threads) return raster_.threads->batchTriangle(0, slot(i0), slot(i1), slot(i2));
+      const unsigned slots = rasterColorSlots(rs_);
+      ClipVertex v[3];
+      loadRasterVertex(out_, slot(i0), slots, v[0]);
+      loadRasterVertex(out_, slot(i1), slots, v[1]);
+      loadRasterVertex(out_, slot(i2), slots, v[2]);
+      rasterTriangle(rs_, v[0], v[1], v[2], v[2], /*setupFtz=*/true);
       return;
     }
     ClipVertex v[3];
     vertex(i0, v[0]);
     vertex(i1, v[1]);
     vertex(i2, v[2]);
-    if (!pipeline) {
-      raster_.triangle(rs_, v[0], v[1], v[2], v[2], /*setupFtz=*/true);
-      return;
-    }
     const uint32_t orMask = v[0].mask | v[1].mask | v[2].mask;
     if (v[0].mask & v[1].mask & v[2].mask) return;  // wholly outside one plane
     if (orMask == 0) {

@@ -72,6 +72,13 @@ struct RasterState {
 };
 
 RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds);
+
+// The colour slots (bit ColorSlot) rasterTriangle reads of its vertices: the front primary, the
+// secondary with the colour sum, the back ones where two-sided lighting picks them.
+inline unsigned rasterColorSlots(const RasterState& rs) {
+  return (1u << kFrontPrimary) | (rs.colorSum ? 1u << kFrontSecondary : 0u) |
+         (rs.twoSide ? (1u << kBackPrimary) | (rs.colorSum ? 1u << kBackSecondary : 0u) : 0u);
+}
 // The pixels drawing and glClear may write, gallium rows: the framebuffer, cut by the scissor box
 // when the scissor test is on; [x0,x1) x [y0,y1), empty when x0 >= x1 or y0 >= y1.
 void writableRect(const ContextImpl& ctx, int& x0, int& y0, int& x1, int& y1);

@@ -168,10 +168,7 @@ void RasterThreads::work(int t) {
           if ((y0 < rs.y0 - 1.0f && y1 < rs.y0 - 1.0f && y2 < rs.y0 - 1.0f) ||
               (y0 > rs.y1 + 1.0f && y1 > rs.y1 + 1.0f && y2 > rs.y1 + 1.0f))
             break;
-          // The colour slots setup reads: the front primary, the secondary with the colour sum,
-          // the back ones where two-sided lighting picks them.
-          const unsigned slots = (1u << kFrontPrimary) | (rs.colorSum ? 1u << kFrontSecondary : 0u) |
-                                 (rs.twoSide ? (1u << kBackPrimary) | (rs.colorSum ? 1u << kBackSecondary : 0u) : 0u);
+          const unsigned slots = rasterColorSlots(rs);
           ClipVertex tri[3];
           for (int k = 0; k < 3; ++k) loadRasterVertex(*vertices_, c.a[k], slots, tri[k]);
           rasterTriangle(rs, tri[0], tri[1], tri[2], tri[2], true);
