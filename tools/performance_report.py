@@ -132,7 +132,12 @@ def main():
     w("")
     w("The heavy rows are one frame in a fresh context (both sides pay their first-draw costs: Mesa")
     w("compiles its shaders, glff allocates its buffers); warm frames are 100 frames of one context,")
-    w("the first reported apart. The tiny process runs tools/tiny.c against each library.\n")
+    w("the first reported apart. The tiny process runs tools/tiny.c against each library. Mesa keeps")
+    w("its shader cache on disk (~/.cache/mesa_shader_cache): with a cold cache its first heavy frame")
+    w("takes about three times as long; the medians here are of runs after the first, cache warm.")
+    w("glff's raster threads take draws of 3072 vertices or more (GLFF_THREAD_MIN_VERTICES); an")
+    w("immediate-mode frame is drawn in pieces of the vbo buffer (512 KiB, 21 845 vertices here), each")
+    w("waiting for its raster work, which is why more threads do not help it yet.\n")
     w("![glff time per workload against its raster threads](img/perf-threads.png)\n")
     w("## How the cost grows\n")
     w("Steady frames (the median of frames 2 to 4 of a context) of a lit sphere from client arrays.\n")
@@ -149,6 +154,21 @@ def main():
     w("Millions of items per second; lighting in vertices for 8 lights unless named, per instruction")
     w("set; the plain loop is the same equation for 8 positional lights written as a straightforward")
     w("structure-of-arrays loop at -O3 for the best instruction set (target_clones).\n")
+    best = None
+    for b in stages["benchmarks"]:
+        if b["name"].startswith("BM_Lighting/1/8/") and not b.get("error_occurred"):
+            if best is None or b["items_per_second"] > best["items_per_second"]:
+                best = b
+    plain = next((b for b in stages["benchmarks"] if b["name"] == "BM_PlainSoaReference"), None)
+    if best:
+        w(f"The heavy scene's lighting, 1.92 M vertices x 8 positional, attenuated, specular lights, at")
+        w(f"the best rate ({best.get('label', '')}): **{1.92e6 / best['items_per_second'] * 1e3:.1f} ms on one core**;")
+        w("issue 9 gives 44 ms for a plain structure-of-arrays loop with a vectorised pow on its machine")
+        if plain:
+            w(f"and the plain loop here, which GCC does not vectorise, takes "
+              f"{1.92e6 / plain['items_per_second'] * 1e3:.0f} ms.\n")
+        else:
+            w("")
     w("| benchmark | label | M items/s |")
     w("| --- | --- | --- |")
     for b in stages["benchmarks"]:

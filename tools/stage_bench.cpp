@@ -102,7 +102,7 @@ void BM_Lighting(benchmark::State& state) {
     benchmark::DoNotOptimize(out.color[0][0].data());
   }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(kVertices));
-  state.SetLabel(std::string(kKeyNames[key]) + ", " + vertexIsaName(isa));
+  state.SetLabel(std::string(kKeyNames[key]) + ", " + std::to_string(lights) + " lights, " + vertexIsaName(isa));
 }
 
 void lightingArgs(benchmark::internal::Benchmark* b) {
