@@ -97,7 +97,12 @@ add_test(NAME stability_vs_exact COMMAND stability_test)
 # Random call sequences, valid and invalid, into both: same glGetError after every call, same image.
 add_executable(differential_test differential_test.cpp)
 target_link_libraries(differential_test PRIVATE glff_conformance)
-add_test(NAME api_differential COMMAND differential_test 300 1)
+# 100 of them under the sanitizers (69 s there for 300).
+if(CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_test(NAME api_differential COMMAND differential_test 100 1)
+else()
+  add_test(NAME api_differential COMMAND differential_test 300 1)
+endif()
 
 # Precision::Fast within 1/255 of the default mode on every corpus scene.
 add_executable(precision_corpus_test precision_corpus_test.cpp)

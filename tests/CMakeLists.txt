@@ -52,7 +52,13 @@ if(GLFF_BUILD_CONFORMANCE)
   # libFuzzer target when built with clang: clang++ -fsanitize=fuzzer,address,undefined).
   add_executable(fuzz_scene_driver fuzz/fuzz_driver.cpp fuzz/fuzz_scene.cpp)
   target_link_libraries(fuzz_scene_driver PRIVATE glff_scene)
-  add_test(NAME fuzz_scene_parser COMMAND fuzz_scene_driver 20000 1 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scene-corpus/ex1.scene
+  # A quarter of the inputs under the sanitizers, where each costs ten times as much (143 s there).
+  if(CMAKE_CXX_FLAGS MATCHES "sanitize")
+    set(GLFF_SCENE_FUZZ_RUNS 5000)
+  else()
+    set(GLFF_SCENE_FUZZ_RUNS 20000)
+  endif()
+  add_test(NAME fuzz_scene_parser COMMAND fuzz_scene_driver ${GLFF_SCENE_FUZZ_RUNS} 1 ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scene-corpus/ex1.scene
     ${CMAKE_CURRENT_SOURCE_DIR}/fuzz/scene-corpus/seed0.scene)
 endif()
 
