@@ -341,9 +341,10 @@ class DenormalMode {
  public:
   static void set(bool flushToZero) {
 #if defined(__SSE2__)
-    unsigned csr = _mm_getcsr();
-    csr = flushToZero ? (csr | 0x8040u) : (csr & ~0x8040u);
-    _mm_setcsr(csr);
+    // Loading MXCSR is slow on some CPUs and this runs twice per triangle: only when it changes.
+    const unsigned csr = _mm_getcsr();
+    const unsigned want = flushToZero ? (csr | 0x8040u) : (csr & ~0x8040u);
+    if (want != csr) _mm_setcsr(want);
 #else
     (void)flushToZero;
 #endif

@@ -236,8 +236,9 @@ template <bool Fma>
   const float zOffset =
       rs.setupOffset ? mesa::setupDepthOffset(v[0]->win, v[1]->win, v[2]->win, ooa, rs.offsetFactor, rs.offsetUnits)
                      : 0.0f;
-  // Runs of kSpanMin pixels or more go to the span shader where the state allows it.
-  constexpr int kSpanMin = 4;
+  // Runs of kSpanMin pixels or more go to the span shader where the state allows it (measured: even
+  // a 1-pixel run is cheaper there than in the loop below, which GLFF_ISA=scalar still tests).
+  constexpr int kSpanMin = 1;
   static const SpanShader kSpanShader = hostVertexIsa() >= VertexIsa::Avx2 ? spanShaderAvx2(Fma) : nullptr;
   const SpanShader span = kSpanShader && spanShadable(rs) ? kSpanShader : nullptr;
   if (span) {

@@ -2,8 +2,8 @@
 // fragment state most programs draw with: an RGBA8 buffer, no alpha test, no blending, every colour
 // channel written, no polygon stipple, no fog. Each lane computes what raster.cpp's per-pixel loop
 // computes for its pixel, with the same operations in the same order, so the bits are the same;
-// raster.cpp's loop is the general path and handles every other state, and runs too short to be
-// worth a group of lanes.
+// raster.cpp's loop is the general path and handles every other state (and every run with
+// GLFF_ISA=scalar).
 //
 // Included by raster_avx2.cpp (8 pixels a step); everything here is in an anonymous namespace.
 #pragma once
