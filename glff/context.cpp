@@ -8,6 +8,8 @@
 #include <sstream>
 
 #include "context_impl.h"
+#include "pipeline.h"
+#include "raster_threads.h"
 #include "mesa_rules.h"
 #include "pipeline.h"
 
@@ -30,6 +32,13 @@ void VertexBatch::reserve(size_t n) {
   for (auto* v : {&x, &y, &z, &w, &nx, &ny, &nz, &r, &g, &b, &a, &sr, &sg, &sb, &fog}) v->reserve(n);
   edge.reserve(n);
 }
+
+void ContextImpl::syncRaster() {
+  if (rasterThreads) rasterThreads->finish();
+  rasterPending = false;
+}
+
+ContextImpl::~ContextImpl() { syncRaster(); }
 
 MatrixStack& ContextImpl::currentStack() {
   switch (matrixMode) {

@@ -95,8 +95,15 @@ struct ContextImpl {
   // An indexed draw's table from element to batch vertex (api_arrays.cpp drawIndexed), kept for
   // its capacity.
   std::vector<uint32_t> elementSlots;
-  // The raster threads (raster_threads.h), started at the first draw that uses them.
+  // The raster threads (raster_threads.h), started at the first draw that uses them, and whether
+  // a draw has left them work: a draw returns once its primitives are handed over, and the image
+  // is complete after syncRaster(), which every reader and writer of the framebuffer and the next
+  // draw call first (through flushVertices, or directly).
   std::shared_ptr<RasterThreads> rasterThreads;
+  bool rasterPending = false;
+  void syncRaster();
+  // The vertex stage's outputs of the last draw, which its raster work reads until it is done.
+  std::shared_ptr<VertexOutputs> vertexOutputs;
   // What varies per vertex in the batch (VertexAttribBit): the immediate-mode format, an array
   // draw's enabled arrays, a node's stored attributes. Mesa's programs read the others as
   // constants (ctx->VertexProgram._VaryingInputs).
@@ -115,13 +122,20 @@ struct ContextImpl {
   // The flush macros (vbo_exec.h): every call that changes state which drawing reads flushes
   // first, as Mesa's FLUSH_VERTICES does; the queries of current values, as FLUSH_CURRENT; the
   // draws, as FLUSH_FOR_DRAW.
-  void flushVertices() { glff::flushVertices(*this); }
+  void flushVertices() {
+    glff::flushVertices(*this);
+    if (rasterPending) syncRaster();
+  }
   void flushCurrent() { glff::flushCurrent(*this); }
   void flushForDraw() { glff::flushForDraw(*this); }
   // The current colour moves the tracked material (_mesa_update_color_material).
   void updateColorMaterial() { glff::updateColorMaterial(*this, current.color.data()); }
 
   std::string to_string() const;
+  ContextImpl() = default;
+  ContextImpl(const ContextImpl&) = delete;
+  ContextImpl& operator=(const ContextImpl&) = delete;
+  ~ContextImpl();  // waits for the raster threads before the framebuffer goes
 };
 
 // An array draw or a list's node, after FLUSH_FOR_DRAW: Mesa draws them from their own buffers, so

@@ -87,9 +87,12 @@ class Assembler {
   Assembler(const Assembler&) = delete;
   Assembler& operator=(const Assembler&) = delete;
 
-  // Every primitive drawn is in the framebuffer.
-  void finishRaster() {
-    if (raster_.threads) raster_.threads->finish();
+  // Hands what is still recorded to the raster threads; true when they have work left
+  // (ContextImpl::syncRaster waits for it).
+  bool handOverRaster() {
+    if (!raster_.threads) return false;
+    raster_.threads->flush();
+    return true;
   }
 
   // llvmpipe flushes the draw module at the end of every draw call (llvmpipe_draw_vbo): state the
@@ -643,9 +646,13 @@ void drawBatch(ContextImpl& ctx) {
   DerivedState ds;
   validate(ctx, ds);  // C-side state math runs in the caller's floating-point mode, as Mesa's does
 
+  // The previous draw's raster work reads the vertex outputs and the threads' states: it finishes
+  // before this draw rewrites them (and overlaps with everything up to here).
+  if (ctx.rasterPending) ctx.syncRaster();
   mesa::DenormalMode restore;
   mesa::DenormalMode::set(true);  // draw_vbo: FTZ and DAZ for the vertex stages and the clipper
-  static thread_local VertexOutputs out;
+  if (!ctx.vertexOutputs) ctx.vertexOutputs = std::make_shared<VertexOutputs>();
+  VertexOutputs& out = *ctx.vertexOutputs;
   const size_t n = batch.size();
   out.resize(n, ds.key.enabled, ds.fogSource != FogSource::None);
   transformVertices(ds, batch, out);
@@ -680,7 +687,7 @@ void drawBatch(ContextImpl& ctx) {
     assembler.draw(p);
   }
   assembler.flushDrawModule();
-  assembler.finishRaster();
+  ctx.rasterPending = assembler.handOverRaster();
   batch.clear();
 }
 

@@ -133,9 +133,13 @@ void RasterThreads::point(int state, const ClipVertex& a) {
   publishIfFull();
 }
 
-void RasterThreads::finish() {
+void RasterThreads::flush() {
   if (filling_ && filling_->n) publish();
   filling_ = nullptr;
+}
+
+void RasterThreads::finish() {
+  flush();
   std::unique_lock<std::mutex> lock(m_);
   done_.wait(lock, [&] {
     return std::all_of(consumed_.begin(), consumed_.end(), [&](uint64_t c) { return c == published_; });

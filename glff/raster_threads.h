@@ -47,6 +47,8 @@ class RasterThreads {
                 bool setupFtz);
   void line(int state, const ClipVertex& a, const ClipVertex& b);
   void point(int state, const ClipVertex& a);
+  // Hands the commands recorded so far to the threads, without waiting.
+  void flush();
   // Returns once every command since begin() is in the framebuffer.
   void finish();
 

@@ -327,6 +327,7 @@ class Fuzzer {
   }
 
   void checkFramebuffer() {
+    impl().syncRaster();  // the raster threads may still be drawing
     const glff::Framebuffer& fb = impl().fb;
     if (fb.hasDepth())
       for (uint32_t z : fb.depth)
