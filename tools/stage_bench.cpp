@@ -77,6 +77,21 @@ void fillBatch(VertexBatch& b, size_t n) {
   }
 }
 
+// A context in a lighting state, its derived state and a batch of vertices with room for outputs.
+struct VertexFixture {
+  Context gl;
+  DerivedState ds;
+  VertexBatch b;
+  VertexOutputs out;
+  VertexFixture(Key key, int lights, bool normalize) {
+    setUp(gl, key, lights);
+    if (normalize) gl.Enable(GL_NORMALIZE);
+    validate(gl.impl(), ds);
+    fillBatch(b, kVertices);
+    out.resize(b.size(), true, false);
+  }
+};
+
 // BM_Lighting/key/lights/isa: vertices lit per second.
 void BM_Lighting(benchmark::State& state) {
   const Key key = static_cast<Key>(state.range(0));
@@ -86,14 +101,10 @@ void BM_Lighting(benchmark::State& state) {
     state.SkipWithError("instruction set not on this CPU");
     return;
   }
-  Context gl;
-  setUp(gl, key, lights);
-  DerivedState ds;
-  validate(gl.impl(), ds);
-  VertexBatch b;
-  fillBatch(b, kVertices);
-  VertexOutputs out;
-  out.resize(b.size(), true, false);
+  VertexFixture f(key, lights, false);
+  const DerivedState& ds = f.ds;
+  const VertexBatch& b = f.b;
+  VertexOutputs& out = f.out;
   transformVertices(ds, b, out);
   mesa::DenormalMode restore;
   mesa::DenormalMode::set(true);
@@ -160,15 +171,10 @@ BENCHMARK(BM_PlainSoaReference);
 
 
 void BM_Transform(benchmark::State& state) {
-  Context gl;
-  setUp(gl, kPositional, 8);
-  gl.Enable(GL_NORMALIZE);
-  DerivedState ds;
-  validate(gl.impl(), ds);
-  VertexBatch b;
-  fillBatch(b, kVertices);
-  VertexOutputs out;
-  out.resize(b.size(), true, false);
+  VertexFixture f(kPositional, 8, true);
+  const DerivedState& ds = f.ds;
+  const VertexBatch& b = f.b;
+  VertexOutputs& out = f.out;
   for (auto _ : state) {
     transformVertices(ds, b, out);
     viewportAndClipMask(ds, out, b.size());
