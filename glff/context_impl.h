@@ -102,8 +102,10 @@ struct ContextImpl {
   std::shared_ptr<RasterThreads> rasterThreads;
   bool rasterPending = false;
   void syncRaster();
-  // The vertex stage's outputs of the last draw, which its raster work reads until it is done.
-  std::shared_ptr<VertexOutputs> vertexOutputs;
+  // The vertex stage's outputs, two sets used in turn by threaded draws (pipeline.cpp drawBatch):
+  // the raster work of a draw reads its set until it is done.
+  std::shared_ptr<VertexOutputs> vertexOutputs[2];
+  int outputsSet = 0;
   // What varies per vertex in the batch (VertexAttribBit): the immediate-mode format, an array
   // draw's enabled arrays, a node's stored attributes. Mesa's programs read the others as
   // constants (ctx->VertexProgram._VaryingInputs).

@@ -70,7 +70,7 @@ struct RasterSink {
 class Assembler {
  public:
   Assembler(const DerivedState& ds, const VertexBatch& in, const VertexOutputs& out, const RasterState& rs,
-            uint32_t& stippleCounter, RasterThreads* threads)
+            uint32_t& stippleCounter, RasterThreads* threads, int set)
       : ds_(ds), in_(in), out_(out), rs_(rs), stippleCounter_(stippleCounter), rsStippled_(rs) {
     for (int i = 0; i < 3; ++i) {
       window_.scale[i] = ds.vpScale[i];
@@ -81,7 +81,7 @@ class Assembler {
     raster_.states[1] = &rsStippled_;
     if (threads) {
       raster_.threads = threads;
-      threads->begin(raster_.states, RasterThreads::kMaxStates, &out_);
+      threads->begin(raster_.states, RasterThreads::kMaxStates, &out_, set);
     }
   }
   Assembler(const Assembler&) = delete;
@@ -646,13 +646,26 @@ void drawBatch(ContextImpl& ctx) {
   DerivedState ds;
   validate(ctx, ds);  // C-side state math runs in the caller's floating-point mode, as Mesa's does
 
-  // The previous draw's raster work reads the vertex outputs and the threads' states: it finishes
-  // before this draw rewrites them (and overlaps with everything up to here).
-  if (ctx.rasterPending) ctx.syncRaster();
+  // Big enough draws go to the raster threads; the image is the same either way. Two threaded
+  // draws can be in flight: this one's vertex stage writes one of two sets of vertex outputs
+  // while the threads still rasterize the previous draw from the other, once the draw before
+  // that, which used this set, is done. A draw on this thread first waits for all of them.
+  RasterThreads* threads = nullptr;
+  if (rasterThreadCount() > 1 && batch.streamSize() >= rasterThreadMinVertices()) {
+    if (!ctx.rasterThreads) ctx.rasterThreads = std::make_shared<RasterThreads>(rasterThreadCount());
+    threads = ctx.rasterThreads.get();
+  }
+  int set = 0;
+  if (threads) {
+    set = ctx.outputsSet ^= 1;
+    threads->waitForSet(set);
+  } else if (ctx.rasterPending) {
+    ctx.syncRaster();
+  }
   mesa::DenormalMode restore;
   mesa::DenormalMode::set(true);  // draw_vbo: FTZ and DAZ for the vertex stages and the clipper
-  if (!ctx.vertexOutputs) ctx.vertexOutputs = std::make_shared<VertexOutputs>();
-  VertexOutputs& out = *ctx.vertexOutputs;
+  if (!ctx.vertexOutputs[set]) ctx.vertexOutputs[set] = std::make_shared<VertexOutputs>();
+  VertexOutputs& out = *ctx.vertexOutputs[set];
   const size_t n = batch.size();
   out.resize(n, ds.key.enabled, ds.fogSource != FogSource::None);
   transformVertices(ds, batch, out);
@@ -671,13 +684,7 @@ void drawBatch(ContextImpl& ctx) {
   viewportAndClipMask(ds, out, n);
 
   const RasterState rs = makeRasterState(ctx, ds);
-  // Big enough draws go to the raster threads; the image is the same either way.
-  RasterThreads* threads = nullptr;
-  if (rasterThreadCount() > 1 && batch.streamSize() >= rasterThreadMinVertices()) {
-    if (!ctx.rasterThreads) ctx.rasterThreads = std::make_shared<RasterThreads>(rasterThreadCount());
-    threads = ctx.rasterThreads.get();
-  }
-  Assembler assembler(ds, batch, out, rs, ctx.drawStippleCounter, threads);
+  Assembler assembler(ds, batch, out, rs, ctx.drawStippleCounter, threads, set);
   // Mesa hands consecutive primitives of one mode to llvmpipe as one multi-draw
   // (st_draw_gallium_multimode), so the draw module is flushed where the mode changes.
   GLenum lastMode = ~0u;

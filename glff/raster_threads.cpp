@@ -26,7 +26,7 @@ uint32_t rasterThreadMinVertices() {
   return n;
 }
 
-RasterThreads::RasterThreads(int threads) : banded_(threads), consumed_(threads, 0) {
+RasterThreads::RasterThreads(int threads) : banded_{std::vector<std::vector<RasterState>>(threads), std::vector<std::vector<RasterState>>(threads)}, consumed_(threads, 0) {
   // Default-initialised: the commands are written before they are read (no 1.3 MB memset).
   for (uint64_t i = 0; i < kRing; ++i) ring_.push_back(std::unique_ptr<Chunk>(new Chunk));
   for (int t = 0; t < threads; ++t) workers_.emplace_back([this, t] { work(t); });
@@ -41,7 +41,9 @@ RasterThreads::~RasterThreads() {
   for (std::thread& w : workers_) w.join();
 }
 
-void RasterThreads::begin(const RasterState* const* states, int count, const VertexOutputs* vertices) {
+void RasterThreads::begin(const RasterState* const* states, int count, const VertexOutputs* vertices, int set) {
+  waitFor(setDone_[set]);  // the last draw that read this set of states is done
+  set_ = set;
   vertices_ = vertices;
   // Bands of whole rows, split evenly over the writable rectangle of the first state (all of a
   // draw's states share it).
@@ -50,9 +52,10 @@ void RasterThreads::begin(const RasterState* const* states, int count, const Ver
   for (int t = 0; t < n; ++t) {
     const int b0 = y0 + static_cast<int>((static_cast<int64_t>(y1 - y0) * t) / n);
     const int b1 = y0 + static_cast<int>((static_cast<int64_t>(y1 - y0) * (t + 1)) / n);
-    banded_[t].clear();
-    for (int i = 0; i < count; ++i) banded_[t].push_back(*states[i]);
-    for (RasterState& rs : banded_[t]) {
+    std::vector<RasterState>& mine = banded_[set][t];
+    mine.clear();
+    for (int i = 0; i < count; ++i) mine.push_back(*states[i]);
+    for (RasterState& rs : mine) {
       rs.y0 = std::max(rs.y0, b0);
       rs.y1 = std::min(rs.y1, b1);
     }
@@ -70,6 +73,8 @@ RasterThreads::Command& RasterThreads::next(size_t vertices) {
     });
     filling_ = ring_[published_ % kRing].get();
     filling_->n = filling_->nv = 0;
+    filling_->set = set_;
+    filling_->vertices = vertices_;
   }
   Command& c = filling_->cmd[filling_->n++];
   c.a[0] = static_cast<uint32_t>(filling_->nv);
@@ -136,14 +141,17 @@ void RasterThreads::point(int state, const ClipVertex& a) {
 void RasterThreads::flush() {
   if (filling_ && filling_->n) publish();
   filling_ = nullptr;
+  setDone_[set_] = published_;
+}
+
+void RasterThreads::waitFor(uint64_t n) {
+  std::unique_lock<std::mutex> lock(m_);
+  done_.wait(lock, [&] { return std::all_of(consumed_.begin(), consumed_.end(), [&](uint64_t c) { return c >= n; }); });
 }
 
 void RasterThreads::finish() {
   flush();
-  std::unique_lock<std::mutex> lock(m_);
-  done_.wait(lock, [&] {
-    return std::all_of(consumed_.begin(), consumed_.end(), [&](uint64_t c) { return c == published_; });
-  });
+  waitFor(published_);
 }
 
 void RasterThreads::work(int t) {
@@ -157,7 +165,8 @@ void RasterThreads::work(int t) {
       index = consumed_[t];
     }
     const Chunk& chunk = *ring_[index % kRing];
-    const std::vector<RasterState>& states = banded_[t];
+    const std::vector<RasterState>& states = banded_[chunk.set][t];
+    const VertexOutputs* vertices = chunk.vertices;
     for (size_t i = 0; i < chunk.n; ++i) {
       const Command& c = chunk.cmd[i];
       const RasterState& rs = states[c.state];
@@ -167,14 +176,14 @@ void RasterThreads::work(int t) {
         case Kind::BatchTriangle: {
           // Rows outside the band by more than a pixel cannot be covered (setup snaps y - 0.5 to
           // 1/256 of a pixel); NaN does not compare, and goes on to setup, which rejects it.
-          const float* wy = vertices_->win[1].data();
+          const float* wy = vertices->win[1].data();
           const float y0 = wy[c.a[0]], y1 = wy[c.a[1]], y2 = wy[c.a[2]];
           if ((y0 < rs.y0 - 1.0f && y1 < rs.y0 - 1.0f && y2 < rs.y0 - 1.0f) ||
               (y0 > rs.y1 + 1.0f && y1 > rs.y1 + 1.0f && y2 > rs.y1 + 1.0f))
             break;
           const unsigned slots = rasterColorSlots(rs);
           ClipVertex tri[3];
-          for (int k = 0; k < 3; ++k) loadRasterVertex(*vertices_, c.a[k], slots, tri[k]);
+          for (int k = 0; k < 3; ++k) loadRasterVertex(*vertices, c.a[k], slots, tri[k]);
           rasterTriangle(rs, tri[0], tri[1], tri[2], tri[2], true);
           break;
         }

@@ -38,8 +38,12 @@ class RasterThreads {
   int threads() const { return static_cast<int>(workers_.size()); }
 
   // A draw's rasterizer states, which the commands name by index, and its vertices, which
-  // batchTriangle names by index; they must outlive finish().
-  void begin(const RasterState* const* states, int count, const VertexOutputs* vertices);
+  // batchTriangle names by index; the vertices must stay until waitForSet(set) or finish().
+  // Two draws can be in flight: `set` (0 or 1) names the copy of the states this
+  // draw uses, which begin() rewrites once the last draw that used it is done.
+  void begin(const RasterState* const* states, int count, const VertexOutputs* vertices, int set);
+  // Waits until the last draw that used `set` is done (its states and vertices are free).
+  void waitForSet(int set) { waitFor(setDone_[set]); }
   // A triangle of three batch vertices as they are (llvmpipe's own setup: setupFtz, the last
   // vertex provoking), without copying them.
   void batchTriangle(int state, uint32_t i0, uint32_t i1, uint32_t i2);
@@ -69,12 +73,15 @@ class RasterThreads {
   static constexpr uint64_t kRing = 4;
   struct Chunk {
     size_t n = 0, nv = 0;
+    int set = 0;                            // which of banded_ the commands' states are in
+    const VertexOutputs* vertices = nullptr;  // what BatchTriangle indexes
     Command cmd[kChunkCommands];
     ClipVertex v[kChunkVertices];
   };
 
   // Room for a command with `vertices` copied vertices in the chunk being filled.
   Command& next(size_t vertices);
+  void waitFor(uint64_t chunks);  // until the threads have done the first `chunks` chunks
   void publishIfFull();
   void publish();
   void work(int t);
@@ -82,7 +89,9 @@ class RasterThreads {
   std::vector<std::thread> workers_;
   std::vector<std::unique_ptr<Chunk>> ring_;
   // Each worker's copies of the draw's states, cut to its band of rows.
-  std::vector<std::vector<RasterState>> banded_;
+  std::vector<std::vector<RasterState>> banded_[2];
+  uint64_t setDone_[2] = {0, 0};  // published() at the end of the last draw that used each set
+  int set_ = 0;
   const VertexOutputs* vertices_ = nullptr;
   std::mutex m_;
   std::condition_variable work_, done_;
