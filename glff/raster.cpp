@@ -120,6 +120,9 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
       rs.setupOffset = rs.offsetFactor != 0.0f || rs.offsetUnits != 0.0f;
     }
   }
+  const ColorOps& ops = rs.colorOps;
+  rs.spanShadable = ctx.fb.storage == ColorStorage::Unorm8 && !ops.alphaTest && !ops.blend && ops.colorMask[0] &&
+                    ops.colorMask[1] && ops.colorMask[2] && ops.colorMask[3] && !rs.polyStipple && !rs.fog;
   return rs;
 }
 
@@ -240,7 +243,7 @@ template <bool Fma>
   // a 1-pixel run is cheaper there than in the loop below, which GLFF_ISA=scalar still tests).
   constexpr int kSpanMin = 1;
   static const SpanShader kSpanShader = hostVertexIsa() >= VertexIsa::Avx2 ? spanShaderAvx2(Fma) : nullptr;
-  const SpanShader span = kSpanShader && spanShadable(rs) ? kSpanShader : nullptr;
+  const SpanShader span = kSpanShader && rs.spanShadable ? kSpanShader : nullptr;
   if (span) {
     sp.interpolated = interpolated;
     sp.perspective = perspective;

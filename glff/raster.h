@@ -69,6 +69,9 @@ struct RasterState {
   bool drawOffset = false;
   bool offsetFill = false, offsetLine = false, offsetPoint = false;  // the draw stage's per-mode enables
   float offsetFactor = 0.0f, offsetUnits = 0.0f;
+  // The fragment state the span shader handles (raster_span.h): RGBA8, no alpha test, no blend,
+  // every colour channel written, no polygon stipple, no fog. Decided once per draw.
+  bool spanShadable = false;
 };
 
 RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds);

@@ -43,13 +43,6 @@ struct SpanSetup {
   uint32_t* depth;
 };
 
-// Whether a state may take the span shader.
-inline bool spanShadable(const RasterState& rs) {
-  const ColorOps& ops = rs.colorOps;
-  return rs.fb->storage == ColorStorage::Unorm8 && !ops.alphaTest && !ops.blend && ops.colorMask[0] &&
-         ops.colorMask[1] && ops.colorMask[2] && ops.colorMask[3] && !rs.polyStipple && !rs.fog;
-}
-
 // Shades pixels [x0, x1) of row y, L::W at a time; returns x1.
 using SpanShader = int (*)(const SpanSetup&, int y, int x0, int x1);
 // raster_avx2.cpp's, with or without fused multiply-adds; null where that object was not built.
