@@ -9,6 +9,7 @@
 #include <GL/osmesa.h>
 #include <dlfcn.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <cstdlib>
 #include <cstring>
@@ -74,7 +75,8 @@ struct Case {
   GLenum format, type;
   int depth, stencil;
   bool yUp;
-  int rowLength;  // 0 or more than the width
+  int rowLength;  // 0, or the pixels from one row to the next (less than the width: rows overlap)
+  int width = 37, height = 23;  // past 16384 the viewport is clamped to MAX_VIEWPORT_DIMS
 };
 
 struct Result {
@@ -92,11 +94,11 @@ int bytesPerPixel(GLenum format, GLenum type) {
 }
 
 Result run(const Api& gl, const Case& c) {
-  constexpr int W = 37, H = 23;
+  const int W = c.width, H = c.height;
   Result r;
   OSMesaContext ctx = gl.CreateContextExt(c.format, c.depth, c.stencil, 0, nullptr);
   if (!ctx) return r;
-  const int stride = (c.rowLength ? c.rowLength : W) * bytesPerPixel(c.format, c.type);
+  const int stride = std::max(c.rowLength, W) * bytesPerPixel(c.format, c.type);
   std::vector<uint8_t> buf(static_cast<size_t>(stride) * H, 0xA5);  // a pattern glFinish must overwrite
   r.made = gl.MakeCurrent(ctx, buf.data(), c.type, W, H);
   if (r.made) {
@@ -183,6 +185,12 @@ int main(int argc, char** argv) {
   cases.push_back({OSMESA_RGB_565, GL_UNSIGNED_SHORT_5_6_5, 16, 0, true, 0});
   cases.push_back({OSMESA_RGBA, GL_UNSIGNED_BYTE, 24, 8, true, 50});   // row length, Z24S8
   cases.push_back({OSMESA_RGBA, GL_UNSIGNED_BYTE, 16, 0, false, 40});  // Z16
+  cases.push_back({OSMESA_RGBA, GL_UNSIGNED_BYTE, 24, 0, true, 20});   // rows overlap
+  cases.push_back({OSMESA_RGBA, GL_UNSIGNED_BYTE, 24, 0, false, 30});
+  // Wider or taller than MAX_VIEWPORT_DIMS: the clear covers the whole buffer, the triangle only
+  // the clamped viewport.
+  cases.push_back({OSMESA_RGBA, GL_UNSIGNED_BYTE, 24, 0, true, 0, 16390, 3});
+  cases.push_back({OSMESA_BGRA, GL_FLOAT, 16, 0, false, 0, 2, 16400});
   cases.push_back({OSMESA_RGBA, GL_UNSIGNED_BYTE, 0, 8, true, 0});     // stencil only: no depth
   cases.push_back({OSMESA_RGBA, GL_UNSIGNED_BYTE, 8, 0, true, 0});     // too few depth bits: none
   cases.push_back({OSMESA_BGR, GL_UNSIGNED_BYTE, 24, 0, true, 0});     // MakeCurrent fails

@@ -150,7 +150,7 @@ bool query(ContextImpl& c, GLenum pname, Value& out) {
     case GL_DEPTH_RANGE:  // Mesa keeps Near and Far as floats
       out.set(Kind::DoubleN, {roundToFloat(c.viewport.nearVal), roundToFloat(c.viewport.farVal)});
       return true;
-    case GL_MAX_VIEWPORT_DIMS: out.set(Kind::Int, {16384, 16384}); return true;
+    case GL_MAX_VIEWPORT_DIMS: out.set(Kind::Int, {kMaxViewportDim, kMaxViewportDim}); return true;
     case GL_CURRENT_COLOR: {
       const Vec4& v = c.current.color;
       out.set(Kind::FloatN, {v[0], v[1], v[2], v[3]});

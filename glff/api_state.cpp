@@ -634,22 +634,12 @@ void Context::exec_Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
     c.setError(GL_INVALID_VALUE);
     return;
   }
-  // Mesa clamps the size to MAX_VIEWPORT_DIMS (16384 for llvmpipe) and, as llvmpipe exposes
-  // ARB_viewport_array, the origin to the viewport bounds [-32768, 32767] (clamp_viewport in
-  // main/viewport.c), then returns early if nothing changes. The bounds also keep window
-  // coordinates inside the rasterizer's fixed point.
-  x = std::clamp(x, -32768, 32767);
-  y = std::clamp(y, -32768, 32767);
-  width = std::min<GLsizei>(width, 16384);
-  height = std::min<GLsizei>(height, 16384);
-  glff::Viewport& v = c.viewport;
-  if (v.x == x && v.y == y && v.width == width && v.height == height) return;
+  // Clamped as Mesa does, which then returns early if nothing changes.
+  const glff::Viewport v = glff::Viewport::clamped(x, y, width, height, c.viewport);
+  if (v == c.viewport) return;
   c.flushVertices();
   c.changed(GL_VIEWPORT_BIT);
-  v.x = x;
-  v.y = y;
-  v.width = width;
-  v.height = height;
+  c.viewport = v;
 }
 
 void Context::exec_DepthRange(GLclampd nearVal, GLclampd farVal) {

@@ -155,10 +155,9 @@ void Context::setFramebuffer(int width, int height, ColorStorage storage) {
   c.flushVertices();
   c.fb.allocate(width, height, storage, c.config.depthBits);
   if (!c.viewportInitialised) {
-    // The first MakeCurrent sets the viewport and scissor to the window (_mesa_make_current).
-    c.viewport.x = c.viewport.y = 0;
-    c.viewport.width = width;
-    c.viewport.height = height;
+    // The first MakeCurrent sets the viewport and scissor to the window (_mesa_make_current):
+    // the viewport clamped to MAX_VIEWPORT_DIMS as glViewport is, the scissor box not.
+    c.viewport = Viewport::clamped(0, 0, width, height, c.viewport);
     c.scissor.x = c.scissor.y = 0;
     c.scissor.width = width;
     c.scissor.height = height;

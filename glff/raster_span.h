@@ -93,7 +93,8 @@ int shadeSpan(const SpanSetup& s, int y, int x0, int x1) {
   const size_t rowBase = static_cast<size_t>(y) * static_cast<size_t>(s.width);
   const int channels = s.colorSum ? 7 : 4;
   uint32_t* const colorRow = reinterpret_cast<uint32_t*>(s.color8) + rowBase;
-  uint32_t* const depthRow = s.depth + rowBase;
+  // No depth buffer: no row (offsetting a null pointer is undefined even when nothing reads it).
+  uint32_t* const depthRow = s.depth ? s.depth + rowBase : nullptr;
   for (int x = x0; x < x1; x += L::W) {
     // The lanes inside the run; the last group of a run has fewer.
     auto live = laneIndex < (x1 - x);

@@ -130,10 +130,25 @@ struct Lighting {
   std::array<unsigned, 2> trackedMask() const;
 };
 
+// llvmpipe's MAX_VIEWPORT_DIMS.
+constexpr int kMaxViewportDim = 16384;
+
 struct Viewport {
   int x = 0, y = 0, width = 0, height = 0;
   double nearVal = 0.0, farVal = 1.0;
   bool operator==(const Viewport&) const = default;
+  // The rectangle as Mesa stores it (clamp_viewport in main/viewport.c), for glViewport and for
+  // the window size at the first MakeCurrent alike: the size clamped to MAX_VIEWPORT_DIMS and, as
+  // llvmpipe exposes ARB_viewport_array, the origin to the viewport bounds [-32768, 32767]. The
+  // bounds also keep window coordinates inside the rasterizer's fixed point.
+  static Viewport clamped(int x, int y, int width, int height, const Viewport& depth) {
+    Viewport v = depth;
+    v.x = x < -32768 ? -32768 : x > 32767 ? 32767 : x;
+    v.y = y < -32768 ? -32768 : y > 32767 ? 32767 : y;
+    v.width = width < kMaxViewportDim ? width : kMaxViewportDim;
+    v.height = height < kMaxViewportDim ? height : kMaxViewportDim;
+    return v;
+  }
 };
 
 struct Polygon {

@@ -68,6 +68,14 @@ add_executable(precision_test precision_test.cpp)
 target_include_directories(precision_test PRIVATE ${CMAKE_SOURCE_DIR}/include)
 target_link_libraries(precision_test PRIVATE glff_osmesa glff_options GTest::gtest_main)
 gtest_discover_tests(precision_test DISCOVERY_TIMEOUT 60)
+# Application threads: a context per thread at once, one context from thread to thread (also run
+# under ThreadSanitizer by `./run tsan`); a second run sends every draw through the raster threads.
+add_executable(threads_test threads_test.cpp)
+target_include_directories(threads_test PRIVATE ${CMAKE_SOURCE_DIR}/include)
+target_link_libraries(threads_test PRIVATE glff_osmesa GTest::gtest_main)
+gtest_discover_tests(threads_test DISCOVERY_TIMEOUT 60)
+add_test(NAME threads_every_draw_threaded COMMAND threads_test)
+set_tests_properties(threads_every_draw_threaded PROPERTIES ENVIRONMENT "GLFF_THREAD_MIN_VERTICES=0;GLFF_NUM_THREADS=3")
 if(CMAKE_SYSTEM_PROCESSOR MATCHES "x86_64|AMD64|amd64|i.86")
   add_test(NAME isa_objects COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/isa_objects_test.sh "$<TARGET_OBJECTS:glff_objects>"
     COMMAND_EXPAND_LISTS)
