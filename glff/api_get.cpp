@@ -179,9 +179,11 @@ bool query(ContextImpl& c, GLenum pname, Value& out) {
     case GL_COLOR_MATERIAL_FACE: out.set(Kind::Enum, {double(L.colorMaterialFace)}); return true;
     case GL_COLOR_MATERIAL_PARAMETER: out.set(Kind::Enum, {double(L.colorMaterialMode)}); return true;
     case GL_MAX_LIGHTS: out.set(Kind::Int, {kMaxLights}); return true;
-    case GL_LIST_INDEX: out.set(Kind::Int, {double(c.lists.name)}); return true;
+    // Both GLuint names, which Mesa's get table reads as GLint (TYPE_INT): 0xFFFFFFFF is -1 in
+    // every glGet type.
+    case GL_LIST_INDEX: out.set(Kind::Int, {double(static_cast<GLint>(c.lists.name))}); return true;
     case GL_LIST_MODE: out.set(Kind::Enum, {double(c.lists.mode)}); return true;
-    case GL_LIST_BASE: out.set(Kind::Int, {double(c.lists.base)}); return true;
+    case GL_LIST_BASE: out.set(Kind::Int, {double(static_cast<GLint>(c.lists.base))}); return true;
     case GL_MAX_LIST_NESTING: out.set(Kind::Int, {64}); return true;
     case GL_CULL_FACE_MODE: out.set(Kind::Enum, {double(c.polygon.cullFace)}); return true;
     case GL_FRONT_FACE: out.set(Kind::Enum, {double(c.polygon.frontFace)}); return true;

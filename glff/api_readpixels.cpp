@@ -120,8 +120,16 @@ void Context::exec_ReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, G
   const int64_t y1 = std::min<int64_t>(int64_t(y) + height, fb.height);
   if (x0 >= x1 || y0 >= y1) return;
   // Only now: with nothing to write, pack offsets too large for any buffer (skip rows times a
-  // row length near 2^31) must not be computed at all.
-  uint8_t* base = static_cast<uint8_t*>(pixels) + int64_t(ps.skipRows) * rowStride + int64_t(ps.skipPixels) * elem;
+  // row length near 2^31) must not be computed at all. Where even 64 bits cannot hold the offset
+  // of the last row written, no memory could hold the buffer the pack state describes: nothing
+  // is written (Mesa's GLintptr arithmetic would wrap and write elsewhere).
+  int64_t skip = 0, lastRow = 0, offset = 0;
+  if (__builtin_mul_overflow(int64_t(ps.skipRows), rowStride, &skip) ||
+      __builtin_mul_overflow(y1 - 1 - int64_t(y), rowStride, &lastRow) ||
+      __builtin_add_overflow(skip, lastRow, &offset) ||
+      __builtin_add_overflow(offset, (int64_t(ps.skipPixels) + (x1 - x)) * elem, &offset))
+    return;
+  uint8_t* base = static_cast<uint8_t*>(pixels) + skip + int64_t(ps.skipPixels) * elem;
 
   auto store = [&](uint8_t* dst, const void* src) {
     if (ps.swapBytes && bytes > 1) {

@@ -21,7 +21,7 @@ size_t bitmapRowOffset(const PixelStore& ps, int row) {
   const int64_t pixelsPerRow = ps.rowLength > 0 ? ps.rowLength : kStippleSize;
   const int64_t align = ps.alignment;
   const int64_t bytesPerRow = align * ((pixelsPerRow + 8 * align - 1) / (8 * align));
-  return static_cast<size_t>((ps.skipRows + row) * bytesPerRow + ps.skipPixels / 8);
+  return static_cast<size_t>((int64_t(ps.skipRows) + row) * bytesPerRow + ps.skipPixels / 8);  // GLintptr, as Mesa
 }
 
 uint8_t reverseBits(uint8_t b) {

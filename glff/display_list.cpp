@@ -668,9 +668,13 @@ int64_t callListsName(GLenum type, const void* lists, GLsizei i) {
       const float f = load(GLfloat{});
       return f > -2147483648.0f && f < 2147483648.0f ? static_cast<int>(f) : INT32_MIN;
     }
-    case GL_2_BYTES: return ub[2 * i] * 256 + ub[2 * i + 1];
-    case GL_3_BYTES: return ub[3 * i] * 65536 + ub[3 * i + 1] * 256 + ub[3 * i + 2];
-    default: return int64_t(ub[4 * i]) * 16777216 + ub[4 * i + 1] * 65536 + ub[4 * i + 2] * 256 + ub[4 * i + 3];
+    // Byte offsets in size_t: n can pass 2^29 names.
+    case GL_2_BYTES: return ub[2 * size_t(i)] * 256 + ub[2 * size_t(i) + 1];
+    case GL_3_BYTES: return ub[3 * size_t(i)] * 65536 + ub[3 * size_t(i) + 1] * 256 + ub[3 * size_t(i) + 2];
+    default: {
+      const size_t k = 4 * size_t(i);
+      return int64_t(ub[k]) * 16777216 + ub[k + 1] * 65536 + ub[k + 2] * 256 + ub[k + 3];
+    }
   }
 }
 

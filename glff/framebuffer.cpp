@@ -6,15 +6,20 @@
 namespace glff {
 
 void Framebuffer::allocate(int w, int h, ColorStorage s, int zbits) {
-  // llvmpipe_resource_create zero-fills new resources, depth included.
+  // llvmpipe_resource_create zero-fills new resources, depth included. The new buffers are made
+  // before anything changes, so a size no memory can hold throws std::bad_alloc (or
+  // std::length_error) and leaves the old framebuffer as it was.
+  const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
+  decltype(color8) newColor8(s == ColorStorage::Unorm8 ? n * 4 : 0, 0);
+  decltype(colorF) newColorF(s == ColorStorage::Float ? n * 4 : 0, 0.0f);
+  decltype(depth) newDepth(zbits > 0 ? n : 0, 0);
+  color8.swap(newColor8);
+  colorF.swap(newColorF);
+  depth.swap(newDepth);
   width = w;
   height = h;
   storage = s;
   depthBits = zbits;
-  const size_t n = static_cast<size_t>(w) * static_cast<size_t>(h);
-  color8.assign(s == ColorStorage::Unorm8 ? n * 4 : 0, 0);
-  colorF.assign(s == ColorStorage::Float ? n * 4 : 0, 0.0f);
-  depth.assign(zbits > 0 ? n : 0, 0);
 }
 
 void Framebuffer::fillColor8(int x0, int y0, int x1, int y1, const uint8_t rgba[4], const bool mask[4]) {

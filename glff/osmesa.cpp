@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <cstring>
+#include <exception>
 #include <memory>
 #include <vector>
 
@@ -234,7 +235,14 @@ GLAPI GLboolean GLAPIENTRY OSMesaMakeCurrent(OSMesaContext c, void* buffer, GLen
   // keeps its contents. The user's buffer is not read (osmesa.c: "XXX").
   if (!c->bound || c->width != width || c->height != height || c->type != type ||
       c->gl->colorStorage() != storage) {
-    c->gl->setFramebuffer(width, height, storage);
+    // A buffer larger than memory: Mesa 22.3 returns GL_TRUE and crashes at the first draw
+    // (100000 x 100000); glff refuses it and the context keeps what it had (docs/robustness.md).
+    try {
+      c->gl->setFramebuffer(width, height, storage);
+    } catch (const std::exception&) {
+      std::fprintf(stderr, "glff: OSMesaMakeCurrent(%d x %d): no memory for a framebuffer of that size\n", width, height);
+      return GL_FALSE;
+    }
     c->zs.clear();
     c->zs16.clear();
     c->zsRequested = false;

@@ -686,12 +686,19 @@ void drawBatch(ContextImpl& ctx) {
   const RasterState rs = makeRasterState(ctx, ds);
   Assembler assembler(ds, batch, out, rs, ctx.drawStippleCounter, threads, set);
   // Mesa hands consecutive primitives of one mode to llvmpipe as one multi-draw
-  // (st_draw_gallium_multimode), so the draw module is flushed where the mode changes.
+  // (st_draw_gallium_multimode), so the draw module is flushed where the mode changes. llvmpipe
+  // returns at once from a multi-draw whose first draw is empty (llvmpipe_draw_vbo: `if
+  // (!draws[0].count) return`), so an empty glBegin/glEnd loses the primitives of its mode that
+  // follow it in the same buffer.
   GLenum lastMode = ~0u;
+  bool skipGroup = false;
   for (const Primitive& p : batch.prims) {
-    if (p.mode != lastMode) assembler.flushDrawModule();
+    if (p.mode != lastMode) {
+      assembler.flushDrawModule();
+      skipGroup = p.count == 0;
+    }
     lastMode = p.mode;
-    assembler.draw(p);
+    if (!skipGroup) assembler.draw(p);
   }
   assembler.flushDrawModule();
   ctx.rasterPending = assembler.handOverRaster();
@@ -699,3 +706,4 @@ void drawBatch(ContextImpl& ctx) {
 }
 
 }  // namespace glff
+

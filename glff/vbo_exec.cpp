@@ -413,7 +413,11 @@ void vboEnd(ContextImpl& c) {
     // The last piece of a line loop that a wrap split: its vertex 0 (the copy this buffer starts
     // with) is added at the end, and the loop is drawn as a strip from its second vertex.
     if (last.mode == GL_LINE_LOOP && !last.begin) {
-      pushVertex(c, batchVertex(c, last.start));
+      // A piece left empty by wraps that copied nothing (count 0: several new attributes in a row
+      // after the loop's first vertices) has no vertex 0 here: Mesa copies the buffer slot at the
+      // draw's start onto itself, stale memory that is never drawn (start moves past it, the count
+      // is 0). The slot still takes room in the buffer, so glff adds one too.
+      pushVertex(c, last.start < c.batch.size() ? batchVertex(c, last.start) : VboVertex{});
       ++last.start;
       last.mode = GL_LINE_STRIP;
     }
@@ -438,13 +442,15 @@ void flushForDraw(ContextImpl& c) {
 void vboDraw(ContextImpl& c) { vtxFlush(c); }
 
 void startOwnDraw(ContextImpl& c) {
-  if (c.batch.size()) std::swap(c.batch, c.strays);
+  // Empty primitives count too: Mesa keeps them in its vbo buffer (glEnd sets no NeedFlush for
+  // them, so FLUSH_FOR_DRAW leaves them), where they can later hide a group (drawBatch).
+  if (c.batch.size() || !c.batch.prims.empty()) std::swap(c.batch, c.strays);
 }
 
 void drawNow(ContextImpl& c, unsigned attribs) {
   c.perVertexAttribs = attribs;
   drawBatch(c);
-  if (c.strays.size()) {
+  if (c.strays.size() || !c.strays.prims.empty()) {
     std::swap(c.batch, c.strays);
     c.strays.clear();
   }

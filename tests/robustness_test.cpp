@@ -9,7 +9,10 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <stdexcept>
 #include <vector>
+
+#include <sys/mman.h>
 
 #include <glff/context.h>
 
@@ -292,6 +295,112 @@ TEST(Robustness, NullVectorsKeepMesasEnumErrors) {
   f.gl.LoadMatrixf(nullptr);
   f.gl.End();
   EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_INVALID_OPERATION));
+}
+
+// Names are GLuint, and Mesa's get table reads GL_LIST_BASE and GL_LIST_INDEX as GLint: measured
+// with OSMesa, glListBase(0x80000000) reads back INT_MIN from glGetIntegerv and -2147483648.0 from
+// glGetFloatv; a list named 0xFFFFFFFF is -1 in both (glff's double held the unsigned value, which
+// glGetIntegerv then cast out of range).
+TEST(Robustness, ListNamesReadBackAsGLint) {
+  Fb f;
+  GLint i = 0;
+  GLfloat x = 0;
+  f.gl.ListBase(0x80000000u);
+  f.gl.GetIntegerv(GL_LIST_BASE, &i);
+  f.gl.GetFloatv(GL_LIST_BASE, &x);
+  EXPECT_EQ(i, INT_MIN);
+  EXPECT_EQ(x, -2147483648.0f);
+  f.gl.NewList(0xFFFFFFFFu, GL_COMPILE);
+  f.gl.GetIntegerv(GL_LIST_INDEX, &i);
+  f.gl.GetFloatv(GL_LIST_INDEX, &x);
+  f.gl.EndList();
+  EXPECT_EQ(i, -1);
+  EXPECT_EQ(x, -1.0f);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// A buffer of 2^31 + 64 bytes that costs nothing until touched (zero pages).
+struct HugeBuffer {
+  static constexpr size_t kSize = (size_t(1) << 31) + 64;
+  uint8_t* p = nullptr;
+  HugeBuffer() {
+    void* m = mmap(nullptr, kSize, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS | MAP_NORESERVE, -1, 0);
+    p = m == MAP_FAILED ? nullptr : static_cast<uint8_t*>(m);
+  }
+  ~HugeBuffer() {
+    if (p) munmap(p, kSize);
+  }
+};
+
+// glPolygonStipple and glGetPolygonStipple with GL_*_SKIP_ROWS near INT_MAX: the row offset is
+// GLintptr arithmetic in Mesa (_mesa_image_offset). glff added the skip and the row in int: signed
+// overflow, and a glGetPolygonStipple that wrote 2 GiB before the buffer (the robustness audit).
+TEST(Robustness, StippleSkipRowsNearIntMax) {
+  HugeBuffer mem;
+  ASSERT_NE(mem.p, nullptr);
+  const int skip = INT_MAX - 10;
+  const size_t at = size_t(skip);  // row length 8, alignment 1: one byte per row
+  for (int r = 0; r < 32; ++r) mem.p[at + r] = static_cast<uint8_t>(r % 2 ? 0x55 : 0xAA);
+  Fb f;
+  f.gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 8);
+  f.gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  f.gl.PixelStorei(GL_UNPACK_SKIP_ROWS, skip);
+  f.gl.PolygonStipple(mem.p);
+  f.gl.PixelStorei(GL_UNPACK_SKIP_ROWS, 0);
+  f.gl.PixelStorei(GL_UNPACK_ROW_LENGTH, 0);
+  GLubyte back[128] = {};
+  f.gl.GetPolygonStipple(back);
+  // A row of the pattern is 4 bytes read from where its row starts, one byte after the last
+  // (the row length is 8 pixels): row r holds bytes r to r + 3, zero past the 32 written.
+  for (int r = 0; r < 32; ++r)
+    for (int k = 0; k < 4; ++k) EXPECT_EQ(back[4 * r + k], r + k < 32 ? mem.p[at + r + k] : 0) << r << " " << k;
+  f.gl.PixelStorei(GL_PACK_ROW_LENGTH, 8);
+  f.gl.PixelStorei(GL_PACK_ALIGNMENT, 1);
+  f.gl.PixelStorei(GL_PACK_SKIP_ROWS, skip);
+  std::memset(mem.p + at, 0, 32);
+  f.gl.GetPolygonStipple(mem.p);
+  EXPECT_EQ(mem.p[at], 0xAA);
+  EXPECT_EQ(mem.p[at + 31], 0x55);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
+}
+
+// glReadPixels whose pack state puts the last row past 2^63 bytes (row length and skip rows near
+// INT_MAX, 16-byte pixels): no memory holds such a buffer; Mesa's GLintptr offsets wrap and write
+// elsewhere, glff computes them without overflow and writes nothing.
+TEST(Robustness, ReadPixelsPackOffsetsBeyond64Bits) {
+  Fb f(ColorStorage::Float);
+  float px[8] = {7, 7, 7, 7, 7, 7, 7, 7};
+  f.gl.PixelStorei(GL_PACK_ROW_LENGTH, INT_MAX);
+  f.gl.PixelStorei(GL_PACK_SKIP_ROWS, INT_MAX);
+  f.gl.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, px);
+  f.gl.PixelStorei(GL_PACK_SKIP_ROWS, 0);
+  f.gl.ReadPixels(0, INT_MIN + 2, 1, INT_MAX, GL_RGBA, GL_FLOAT, px);
+  for (float v : px) EXPECT_EQ(v, 7.0f);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
+  // Within 64 bits the same row length reads as usual.
+  f.gl.PixelStorei(GL_PACK_ROW_LENGTH, 1);
+  f.gl.ReadPixels(0, 0, 1, 1, GL_RGBA, GL_FLOAT, px);
+  EXPECT_EQ(px[0], 0.0f);
+}
+
+// A framebuffer no memory can hold: setFramebuffer throws and the old one stays, whole (the
+// OSMesa drop-in turns this into MakeCurrent returning GL_FALSE; Mesa crashes at the first draw).
+TEST(Robustness, FramebufferTooLargeKeepsTheOldOne) {
+  Fb f(ColorStorage::Unorm8, 8, 4);
+  f.gl.ClearColor(1, 0, 0, 1);
+  f.gl.Clear(GL_COLOR_BUFFER_BIT);
+  EXPECT_THROW(f.gl.setFramebuffer(INT_MAX, INT_MAX, ColorStorage::Float), std::exception);
+  EXPECT_EQ(f.gl.width(), 8);
+  EXPECT_EQ(f.gl.height(), 4);
+  EXPECT_EQ(f.gl.colorStorage(), ColorStorage::Unorm8);
+  EXPECT_EQ(f.rgba8()[0], 255);
+  f.gl.Begin(GL_TRIANGLES);
+  f.gl.Vertex2f(-1, -1);
+  f.gl.Vertex2f(1, -1);
+  f.gl.Vertex2f(1, 1);
+  f.gl.End();
+  f.gl.Finish();
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
 }
 
 }  // namespace

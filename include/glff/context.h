@@ -53,6 +53,7 @@ class Context {
 
   // Allocates the framebuffer (colour and depth), initially zero like llvmpipe's resources.
   // Sets the viewport and scissor to the whole buffer the first time, as MakeCurrent does.
+  // A size no memory can hold throws std::bad_alloc or std::length_error and keeps the old one.
   void setFramebuffer(int width, int height, ColorStorage storage);
   int width() const;
   int height() const;
