@@ -206,6 +206,13 @@ const char* vertexIsaName(VertexIsa isa) {
 void lightVerticesWith(VertexIsa isa, const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
   if (ds.precision == Precision::Precise) return lightVerticesPrecise(ds, in, out);
   if (ds.key.backProductQuirk) return lightVerticesGeneral(ds, in, out);  // Mesa's quirk in fast mode too
+  // GLFF_GENERAL_LIGHTING=1: every Mesa-precision draw on the general path (the corpus test
+  // corpus_general_lighting shows it gives the specialised kernels' images).
+  static const bool forceGeneral = [] {
+    const char* e = std::getenv("GLFF_GENERAL_LIGHTING");
+    return e && *e && *e != '0';
+  }();
+  if (forceGeneral && ds.precision == Precision::Mesa) return lightVerticesGeneral(ds, in, out);
   const int bits = staticKeyBits(RuntimeKey(ds.key));
   const bool fma = mesa::hostHasFma();
   const size_t n = in.size();
@@ -219,6 +226,8 @@ void lightVerticesWith(VertexIsa isa, const DerivedState& ds, const VertexBatch&
   const auto& table = ds.precision == Precision::Fast ? kFastKernels : kKernels;
   if (done < n) table[fma ? 1 : 0][bits](ds, in, out, done, n);
 }
+
+int lightingKernelIndex(const LightingKey& key) { return staticKeyBits(RuntimeKey(key)); }
 
 void lightVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out) {
   lightVerticesWith(hostVertexIsa(), ds, in, out);

@@ -681,11 +681,6 @@ void transformPoint(float q[4], const float mat[16], const float p[4]) {
            mat[12 + r] * p[3];
 }
 
-void transformPoint3(float q[4], const float mat[16], const float p[3]) {
-  for (int r = 0; r < 4; r++)
-    q[r] = mat[r] * p[0] + mat[4 + r] * p[1] + mat[8 + r] * p[2] + mat[12 + r];
-}
-
 void transformNormal(float to[3], const float n[3], const float mat[16]) {
   // Results are computed from copies so `to` may alias `n`.
   const float n0 = n[0], n1 = n[1], n2 = n[2];

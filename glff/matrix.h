@@ -92,10 +92,6 @@ struct Matrix {
   bool isLengthPreserving() const {
     return flagsWithin(MAT_FLAGS_LENGTH_PRESERVING);
   }
-  bool hasRotation() const {
-    return (flags & (MAT_FLAG_GENERAL | MAT_FLAG_ROTATION |
-                     MAT_FLAG_GENERAL_3D | MAT_FLAG_PERSPECTIVE)) != 0;
-  }
   bool isGeneralScale() const { return (flags & MAT_FLAG_GENERAL_SCALE) != 0; }
   bool isDirty() const { return (flags & MAT_DIRTY) != 0; }
 
@@ -124,8 +120,6 @@ void orthoFloats(float out[16], float left, float right, float bottom,
 // ---- vector helpers with Mesa's summation order ----
 // q = M * p, full 4x4 (TRANSFORM_POINT).
 void transformPoint(float q[4], const float mat[16], const float p[4]);
-// q = M * (p, 1) (TRANSFORM_POINT3).
-void transformPoint3(float q[4], const float mat[16], const float p[3]);
 // Row vector n times the upper 3x3 (TRANSFORM_NORMAL); light.c passes
 // either m or inv depending on the caller.
 void transformNormal(float to[3], const float n[3], const float mat[16]);

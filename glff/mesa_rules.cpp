@@ -18,8 +18,6 @@ bool hostHasFma() {
   return fma;
 }
 
-float log2Approx(float x) { return hostHasFma() ? log2ApproxT<true>(x) : log2ApproxT<false>(x); }
-float exp2Approx(float x) { return hostHasFma() ? exp2ApproxT<true>(x) : exp2ApproxT<false>(x); }
 float pow(float x, float y) { return hostHasFma() ? powT<true>(x, y) : powT<false>(x, y); }
 
 }  // namespace glff::mesa

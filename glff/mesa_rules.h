@@ -95,8 +95,6 @@ template <class L>
 // exp2 (lp_build_log2_approx, lp_build_exp2). pow(0, 0) is 0, not 1. The T forms take the FMA
 // decision as a template argument (see fmuladdT); the plain ones dispatch on the host.
 float pow(float x, float y);
-float log2Approx(float x);
-float exp2Approx(float x);
 
 namespace detail {
 

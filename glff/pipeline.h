@@ -61,6 +61,8 @@ void transformVerticesWith(VertexIsa isa, const DerivedState& ds, const VertexBa
 void lightVertices(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
 void lightVerticesGeneral(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
 void lightVerticesWith(VertexIsa isa, const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
+// Which of the 32 specialised lighting kernels a key selects (lighting_kernel.h staticKeyBits).
+int lightingKernelIndex(const LightingKey& key);
 
 // The vertex stage's kernels over vertices [begin, end) of the batch, and the per-ISA objects'
 // sets of them (vertex_avx2.cpp, vertex_avx512.cpp), null where the object was not built.

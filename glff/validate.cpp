@@ -163,7 +163,6 @@ void validate(ContextImpl& ctx, DerivedState& out) {
     if (!l.enabled) continue;
     LightDerived& d = out.lights[n++];
     d = LightDerived{};
-    d.index = i;
     d.positional = l.positional();
     d.spot = l.spot();
     d.attenuated = d.positional && l.attenuated();

@@ -36,7 +36,6 @@ struct LightingKey {
 };
 
 struct LightDerived {
-  int index = 0;
   bool positional = false;
   bool spot = false;
   bool attenuated = false;  // distance attenuation is computed (positional and not (1,0,0))

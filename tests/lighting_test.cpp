@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstring>
 #include <random>
+#include <set>
 
 #include <glff/context.h>
 
@@ -273,20 +274,30 @@ TEST(Lighting, SpecialisedKernelsMatchTheGeneralPathBitForBit) {
   std::mt19937 rng(1234);
   std::uniform_real_distribution<float> u(-2, 2);
   int compared = 0;
+  std::set<int> keys;  // the kernels (staticKeyBits) the trials reached
   for (int combo = 0; combo < 32; ++combo) {
     for (int trial = 0; trial < 8; ++trial) {
       Context gl;
       gl.setFramebuffer(4, 4, ColorStorage::Float);
       randomState(gl, rng, combo);
       ContextImpl& c = gl.impl();
+      // What varies per vertex in the draw this trial stands for: odd trials the colour and every
+      // material (colour material then reads the vertex colour, and glMaterial values come per
+      // vertex), even ones only the normal; so both halves of the kernels are compared.
+      // A shininess of 0 per vertex would not select the shininess-0 kernels: with combo bit 8 the
+      // shininess stays a state value.
+      const unsigned shininessBits = (kAttribMaterial0 << 8) | (kAttribMaterial0 << 9);
+      const unsigned materials = (combo & 8) ? kAttribMaterials & ~shininessBits : kAttribMaterials;
+      c.perVertexAttribs = trial % 2 ? kAttribNormal | kAttribColor | materials : kAttribNormal;
       DerivedState ds;
       validate(c, ds);
+      keys.insert(lightingKernelIndex(ds.key));
       VertexBatch b;
       for (int i = 0; i < 71; ++i) {
         for (auto* v : {&b.x, &b.y, &b.z, &b.nx, &b.ny, &b.nz, &b.r, &b.g, &b.b, &b.a}) v->push_back(u(rng));
         b.w.push_back(1.0f);
       }
-      // Materials given per vertex (glMaterial calls of randomState that no draw has flushed).
+      // The per-vertex materials of odd trials.
       for (int m = 0; m < kMaterialAttribs; ++m)
         if (c.perVertexAttribs & (kAttribMaterial0 << m))
           for (auto& ch : b.mat[m])
@@ -318,6 +329,7 @@ TEST(Lighting, SpecialisedKernelsMatchTheGeneralPathBitForBit) {
   int isas = 0;
   for (VertexIsa isa : {VertexIsa::Scalar, VertexIsa::Avx2, VertexIsa::Avx512}) isas += vertexIsaSupported(isa);
   EXPECT_EQ(compared, 256 * isas);
+  EXPECT_EQ(keys.size(), 32u) << "not every specialised kernel was compared";
 }
 
 }  // namespace
