@@ -22,6 +22,8 @@
 
 #if defined(__AVX2__) || defined(__AVX512F__)
 #include <immintrin.h>
+#elif defined(__SSE2__)
+#include <emmintrin.h>
 #endif
 
 namespace glff::lanes {
@@ -38,11 +40,20 @@ struct Scalar {
   [[gnu::always_inline]] static F select(M m, F a, F b) { return m ? a : b; }
   [[gnu::always_inline]] static F abs(F x) { return std::fabs(x); }
   [[gnu::always_inline]] static F sqrt(F x) { return std::sqrt(x); }
+  // The truncation as cvttss2si does it, as the vector lanes' cvttps2dq: NaN and values out of
+  // int's range give INT_MIN (a C cast of those would be undefined behaviour).
+  [[gnu::always_inline]] static I truncate(F x) {
+#if defined(__SSE2__)
+    return _mm_cvtt_ss2si(_mm_set_ss(x));
+#else
+    return x >= -2147483648.0f && x < 2147483648.0f ? static_cast<I>(x) : INT32_MIN;
+#endif
+  }
   // floor for |x| < 2^31, NaN giving any value (the callers clamp first and select NaN away):
   // the truncation, one less where it rounded up. Exact, and no libm call (floorf is one without
   // SSE4.1).
   [[gnu::always_inline]] static F floorClamped(F x) {
-    const F t = static_cast<F>(static_cast<I>(x));
+    const F t = static_cast<F>(truncate(x));
     return t > x ? t - 1.0f : t;
   }
   [[gnu::always_inline]] static U bits(F x) {
@@ -58,7 +69,6 @@ struct Scalar {
   [[gnu::always_inline]] static I asSigned(U u) { return static_cast<I>(u); }
   [[gnu::always_inline]] static U asUnsigned(I i) { return static_cast<U>(i); }
   [[gnu::always_inline]] static F toFloat(I i) { return static_cast<F>(i); }
-  [[gnu::always_inline]] static I truncate(F x) { return static_cast<I>(x); }
   [[gnu::always_inline]] static U selectU(M m, U a, U b) { return m ? a : b; }
   [[gnu::always_inline]] static M notMask(M m) { return !m; }
   [[gnu::always_inline]] static U maskBits(M m, uint32_t bit) { return m ? bit : 0u; }
