@@ -89,10 +89,13 @@ foreach(isa ${GLFF_LOWER_ISAS})
   set_tests_properties(corpus_isa_${isa} PROPERTIES ENVIRONMENT "GLFF_ISA=${isa}")
 endforeach()
 
-# The same with every draw lit by the general lighting path instead of the specialised kernels.
-add_test(NAME corpus_general_lighting
-  COMMAND glff-diff --quiet --no-images -j 1 --out ${CMAKE_BINARY_DIR}/general-lighting --random 40 --seed 1 ${GLFF_SCENE_DIR})
-set_tests_properties(corpus_general_lighting PROPERTIES ENVIRONMENT "GLFF_GENERAL_LIGHTING=1")
+# The same with every draw lit by the general lighting path instead of the specialised kernels
+# (not under the sanitizers, where the corpus_isa_scalar run already takes the scalar kernels).
+if(NOT CMAKE_CXX_FLAGS MATCHES "sanitize")
+  add_test(NAME corpus_general_lighting
+    COMMAND glff-diff --quiet --no-images -j 1 --out ${CMAKE_BINARY_DIR}/general-lighting --random 40 --seed 1 ${GLFF_SCENE_DIR})
+  set_tests_properties(corpus_general_lighting PROPERTIES ENVIRONMENT "GLFF_GENERAL_LIGHTING=1")
+endif()
 
 # Numerical stability: glff and Mesa per-vertex colours against the double-precision evaluator.
 add_executable(stability_test stability_test.cpp)
