@@ -423,6 +423,13 @@ void compileDraw(Context& self, GLenum mode, GLsizei count, GLenum modeError, El
   if (count < 0) return listCompileError(c, GL_INVALID_VALUE);
   if (modeError) return listCompileError(c, modeError);
   if (!drawable || tooMany(count)) return;  // the same limit as the immediate draw
+  // Inside a glBegin/glEnd being compiled, Mesa 22.3's save_DrawArrays and save_DrawElements begin
+  // a second primitive in the open one (no check there) and crash later; glff refuses the draw
+  // with the error the immediate draw would get (docs/robustness.md).
+  if (listInsideBeginEnd(c)) {
+    warnOnce("glDrawArrays/glDrawElements compiled inside glBegin/glEnd: refused (Mesa 22.3 crashes)");
+    return listCompileError(c, GL_INVALID_OPERATION);
+  }
   // With no array that glArrayElement reads enabled, every element is an empty call: the loop
   // would add nothing to the list but time (2^24 calls).
   const auto& A = c.arrays.a;
