@@ -49,7 +49,8 @@ void rasterPoint(const RasterState& rs, const ClipVertex& v) {
   const int iw = fixedWidth / mesa::kFixedOne;
   // Points snap without the half-pixel offset; the -1 is the bottom-edge rule.
   const int X = mesa::iroundAway(v.win[0] * 256.0f);
-  const int Y = mesa::iroundAway(v.win[1] * 256.0f) - 1;
+  // In int as Mesa's, which x86 wraps: an out-of-range INT_MIN minus 1 is INT_MAX, not undefined.
+  const int Y = static_cast<int>(static_cast<uint32_t>(mesa::iroundAway(v.win[1] * 256.0f)) - 1u);
   int x0, y0;
   if (iw == 1) {
     x0 = X >> 8;
