@@ -635,7 +635,8 @@ void Context::exec_Viewport(GLint x, GLint y, GLsizei width, GLsizei height) {
     return;
   }
   // Clamped as Mesa does, which then returns early if nothing changes.
-  const glff::Viewport v = glff::Viewport::clamped(x, y, width, height, c.viewport);
+  glff::Viewport v = c.viewport;
+  v.setRect(x, y, width, height);
   if (v == c.viewport) return;
   c.flushVertices();
   c.changed(GL_VIEWPORT_BIT);

@@ -8,10 +8,9 @@
 #include <sstream>
 
 #include "context_impl.h"
-#include "pipeline.h"
-#include "raster_threads.h"
 #include "mesa_rules.h"
 #include "pipeline.h"
+#include "raster_threads.h"
 
 namespace glff {
 
@@ -157,7 +156,7 @@ void Context::setFramebuffer(int width, int height, ColorStorage storage) {
   if (!c.viewportInitialised) {
     // The first MakeCurrent sets the viewport and scissor to the window (_mesa_make_current):
     // the viewport clamped to MAX_VIEWPORT_DIMS as glViewport is, the scissor box not.
-    c.viewport = Viewport::clamped(0, 0, width, height, c.viewport);
+    c.viewport.setRect(0, 0, width, height);
     c.scissor.x = c.scissor.y = 0;
     c.scissor.width = width;
     c.scissor.height = height;

@@ -42,7 +42,6 @@ RasterThreads::~RasterThreads() {
 }
 
 void RasterThreads::begin(const RasterState* const* states, int count, const VertexOutputs* vertices, int set) {
-  waitFor(setDone_[set]);  // the last draw that read this set of states is done
   set_ = set;
   vertices_ = vertices;
   // Bands of whole rows, split evenly over the writable rectangle of the first state (all of a

@@ -39,8 +39,9 @@ class RasterThreads {
 
   // A draw's rasterizer states, which the commands name by index, and its vertices, which
   // batchTriangle names by index; the vertices must stay until waitForSet(set) or finish().
-  // Two draws can be in flight: `set` (0 or 1) names the copy of the states this
-  // draw uses, which begin() rewrites once the last draw that used it is done.
+  // Two draws can be in flight: `set` (0 or 1) names the copy of the states this draw uses,
+  // which begin() rewrites: the caller has waited for it first (waitForSet, which the vertex
+  // outputs of the set need before they are written anyway).
   void begin(const RasterState* const* states, int count, const VertexOutputs* vertices, int set);
   // Waits until the last draw that used `set` is done (its states and vertices are free).
   void waitForSet(int set) { waitFor(setDone_[set]); }

@@ -141,13 +141,11 @@ struct Viewport {
   // the window size at the first MakeCurrent alike: the size clamped to MAX_VIEWPORT_DIMS and, as
   // llvmpipe exposes ARB_viewport_array, the origin to the viewport bounds [-32768, 32767]. The
   // bounds also keep window coordinates inside the rasterizer's fixed point.
-  static Viewport clamped(int x, int y, int width, int height, const Viewport& depth) {
-    Viewport v = depth;
-    v.x = x < -32768 ? -32768 : x > 32767 ? 32767 : x;
-    v.y = y < -32768 ? -32768 : y > 32767 ? 32767 : y;
-    v.width = width < kMaxViewportDim ? width : kMaxViewportDim;
-    v.height = height < kMaxViewportDim ? height : kMaxViewportDim;
-    return v;
+  void setRect(int rx, int ry, int rwidth, int rheight) {
+    x = rx < -32768 ? -32768 : rx > 32767 ? 32767 : rx;
+    y = ry < -32768 ? -32768 : ry > 32767 ? 32767 : ry;
+    width = rwidth < kMaxViewportDim ? rwidth : kMaxViewportDim;
+    height = rheight < kMaxViewportDim ? rheight : kMaxViewportDim;
   }
 };
 

@@ -42,7 +42,7 @@ def run(fb_bgra, upload_bgra, filt, wrap, env, tw, th, nrect=4):
         open(scene, "w").write("\n".join(sc) + "\n")
         env_ = dict(os.environ)
         if fb_bgra: env_["TP_BGRA"] = "1"
-        subprocess.run([os.path.join(HERE, "texprobe_bgra"), scene, outf], check=True, env=env_)
+        subprocess.run([os.path.join(HERE, "texprobe"), scene, outf], check=True, env=env_)
         img = np.fromfile(outf, dtype=np.uint8).reshape(H, W, 4)
         # pixel -> which triangle: use model coverage-free approach: evaluate both
         cfs = []

@@ -58,7 +58,7 @@ int main(int argc, char **argv) {
   while ((t = next())) {
     if (!strcmp(t, "fb")) {
       W = nexti(); H = nexti();
-      ctx = OSMesaCreateContextExt(OSMESA_RGBA, 0, 0, 0, NULL);
+      ctx = OSMesaCreateContextExt(getenv("TP_BGRA") ? OSMESA_BGRA : OSMESA_RGBA, 0, 0, 0, NULL);
       buf = calloc((size_t)W * H, 4);
       if (!ctx || !OSMesaMakeCurrent(ctx, buf, GL_UNSIGNED_BYTE, W, H)) {
         fprintf(stderr, "osmesa failed\n"); return 1;
@@ -136,6 +136,7 @@ int main(int argc, char **argv) {
     }
   }
   glFinish();
+  if (getenv("TP_BGRA")) for (long i = 0; i < (long)W * H; i++) { unsigned char t0 = buf[4*i]; buf[4*i] = buf[4*i+2]; buf[4*i+2] = t0; }
   FILE *o = fopen(argv[2], "wb");
   fwrite(buf, 4, (size_t)W * H, o);
   fclose(o);
