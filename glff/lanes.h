@@ -133,6 +133,7 @@ struct Avx2 : VectorLanes<8, F8, I8, U8> {
   [[gnu::always_inline]] static void maskStore(uint32_t* p, M m, U v) {
     _mm256_maskstore_epi32(reinterpret_cast<int*>(p), (__m256i)m, (__m256i)v);
   }
+  [[gnu::always_inline]] static bool any(M m) { return _mm256_movemask_ps((__m256)m) != 0; }
   template <bool Fma>
   [[gnu::always_inline]] static F fmuladd(F a, F b, F c) {
     if constexpr (Fma) return _mm256_fmadd_ps(a, b, c);

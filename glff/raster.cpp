@@ -243,6 +243,8 @@ template <bool Fma>
   // a 1-pixel run is cheaper there than in the loop below, which GLFF_ISA=scalar still tests).
   constexpr int kSpanMin = 1;
   static const SpanShader kSpanShader = hostVertexIsa() >= VertexIsa::Avx2 ? spanShaderAvx2(Fma) : nullptr;
+  static const SmallTriangleShader kSmallShader =
+      hostVertexIsa() >= VertexIsa::Avx2 ? smallTriangleShaderAvx2(Fma) : nullptr;
   const SpanShader span = kSpanShader && rs.spanShadable ? kSpanShader : nullptr;
   if (span) {
     sp.interpolated = interpolated;
@@ -261,6 +263,26 @@ template <bool Fma>
 
   mesa::DenormalMode::set(true);  // lp_rast runs fragments with FTZ/DAZ
   const int64_t one = mesa::kFixedOne;
+  // A triangle whose snapped extent is at most kSmallTriangleFixed each way goes to the small-triangle
+  // shader whole, with 32-bit edge functions. They are exact there: at a sample P of the pixel
+  // rectangle (or up to 7 pixels past its right end, the last group's idle lanes), edge i's value is
+  // dcdx (X_i - P.x) - dcdy (Y_i - P.y) + 1 with |dcdx| <= H, |dcdy| <= W (the extents) and
+  // |X_i - P.x| <= W + 8 pixels, |Y_i - P.y| <= H + 1 pixel: at most 2 * 16384 * 18432 + 1 < 2^31.
+  constexpr int64_t kSmallTriangleFixed = int64_t(64) << mesa::kSubpixelBits;
+  if (span && kSmallShader && maxX - minX <= kSmallTriangleFixed && maxY - minY <= kSmallTriangleFixed) {
+    SmallTriangle t;
+    t.x0 = bx0;
+    t.x1 = bx1;
+    t.y0 = by0;
+    t.y1 = by1;
+    for (int i = 0; i < 3; ++i) {
+      t.c[i] = static_cast<int32_t>(e[i].c - e[i].dcdx * one * bx0 + e[i].dcdy * one * by0);
+      t.dcdx[i] = static_cast<int32_t>(e[i].dcdx * one);
+      t.dcdy[i] = static_cast<int32_t>(e[i].dcdy * one);
+    }
+    kSmallShader(sp, t);
+    return;
+  }
   const int64_t step0 = e[0].dcdx * one, step1 = e[1].dcdx * one, step2 = e[2].dcdx * one;
   for (int py = by0; py < by1; ++py) {
     // The covered pixels of a row are one run (the triangle is convex): find where it starts and

@@ -12,7 +12,7 @@ for obj in "$@"; do
     *) continue ;;
   esac
   found=$((found + 1))
-  extra=$(nm -C --defined-only "$obj" | awk '$2 ~ /^[TWi]$/' | grep -v 'glff::\(vertexKernelsAvx2\|vertexKernelsAvx512\|spanShaderAvx2\)(bool)')
+  extra=$(nm -C --defined-only "$obj" | awk '$2 ~ /^[TWi]$/' | grep -v 'glff::\(vertexKernelsAvx2\|vertexKernelsAvx512\|spanShaderAvx2\|smallTriangleShaderAvx2\)(bool)')
   if [ -n "$extra" ]; then
     echo "$obj defines symbols other than its entry point:"
     echo "$extra"

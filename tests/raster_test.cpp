@@ -4,10 +4,14 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <cstring>
 #include <random>
 #include <vector>
 
 #include <glff/context.h>
+
+#include "framebuffer.h"
+#include "raster.h"
 
 namespace glff {
 namespace {
@@ -157,6 +161,68 @@ TEST(Raster, DepthIs24BitRoundToNearest) {
   const uint32_t* z = gl.depthBuffer();
   ASSERT_NE(z, nullptr);
   EXPECT_EQ(z[5], static_cast<uint32_t>(std::nearbyint(0.25 * 16777215.0)));
+}
+
+// The specialised paths of rasterTriangle (the small-triangle shader for extents up to 64 pixels,
+// the span shader for longer runs) against its general per-pixel loop, which rs.spanShadable =
+// false selects: random triangles from sub-pixel to 150 pixels, perspective and flat colours, colour
+// sum, depth functions and offset, cut by a scissor rectangle, drawn in one order into two buffers,
+// must leave the same bytes in colour and depth. (Where the host has no AVX2 both are the loop.)
+TEST(Raster, SpecialisedPathsGiveTheGeneralLoopsBits) {
+  constexpr int W = 203, H = 157;
+  for (unsigned seed = 1; seed <= 12; ++seed) {
+    std::mt19937 rng(seed);
+    std::uniform_real_distribution<float> u(0, 1);
+    Framebuffer fast, general;
+    for (Framebuffer* fb : {&fast, &general}) {
+      fb->allocate(W, H, ColorStorage::Unorm8, seed % 3 == 0 ? 16 : 24);
+      const uint8_t clear[4] = {10, 20, 30, 40};
+      const bool all[4] = {true, true, true, true};
+      fb->fillColor8(0, 0, W, H, clear, all);
+      fb->fillDepth(0, 0, W, H, fb->depthMax() / 2);
+    }
+    RasterState rs;
+    rs.x0 = seed % 4 == 0 ? 13 : 0;
+    rs.y0 = seed % 4 == 0 ? 7 : 0;
+    rs.x1 = seed % 4 == 0 ? 151 : W;
+    rs.y1 = seed % 4 == 0 ? 99 : H;
+    rs.depthTest = seed % 5 != 0;
+    const GLenum funcs[] = {GL_LESS, GL_LEQUAL, GL_GREATER, GL_ALWAYS, GL_NOTEQUAL};
+    rs.depthFunc = funcs[seed % 5];
+    rs.depthWrite = seed % 7 != 0;
+    rs.flat = seed % 6 == 0;
+    rs.colorSum = seed % 2 == 0;
+    rs.setupOffset = seed % 4 == 1;
+    rs.offsetFactor = 1.5f;
+    rs.offsetUnits = 2e-6f;
+    const float scale = 4.0f + 150.0f * static_cast<float>(seed % 4) / 3.0f;  // triangle size
+    for (int t = 0; t < 400; ++t) {
+      ClipVertex v[3] = {};
+      const float cx = -20 + (W + 40) * u(rng), cy = -20 + (H + 40) * u(rng);
+      for (ClipVertex& p : v) {
+        p.win[0] = cx + scale * (u(rng) - 0.5f);
+        p.win[1] = cy + scale * (u(rng) - 0.5f);
+        if (t % 2) {  // on the half-pixel grid: edges through pixel centres, the fill rule's cases
+          p.win[0] = std::round(2 * p.win[0]) / 2;
+          p.win[1] = std::round(2 * p.win[1]) / 2;
+        }
+        p.win[2] = u(rng);
+        p.win[3] = 0.1f + 2 * u(rng);
+        for (auto& slot : p.color)
+          for (float& ch : slot) ch = u(rng);
+      }
+      for (Framebuffer* fb : {&fast, &general}) {
+        rs.fb = fb;
+        rs.spanShadable = fb == &fast;
+        rasterTriangle(rs, v[0], v[1], v[2], v[2], true);
+      }
+    }
+    size_t drawn = 0;
+    for (size_t i = 0; i < fast.color8.size(); i += 4) drawn += fast.color8[i] != 10;
+    EXPECT_GT(drawn, 20u) << "seed " << seed;
+    ASSERT_EQ(0, std::memcmp(fast.color8.data(), general.color8.data(), fast.color8.size())) << "seed " << seed;
+    ASSERT_EQ(0, std::memcmp(fast.depth.data(), general.depth.data(), fast.depth.size() * 4)) << "seed " << seed;
+  }
 }
 
 }  // namespace

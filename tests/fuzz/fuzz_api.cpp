@@ -111,6 +111,14 @@ class Input {
       default: return static_cast<GLint>(byte() % 40) - 4;
     }
   }
+  // An integer that becomes a float coordinate or parameter (glVertex4i, glRectiv, glLightiv ...):
+  // in strict mode folded into [-1e6, 1e6] like the floats, since a w of 2e9 puts NaN into a float
+  // buffer in Mesa too (a line's perspective-correct colours, 0/0 near that vertex).
+  GLint coordI() {
+    const GLint v = i();
+    if (strict && (v > 1000000 || v < -1000000)) return v % 1000000;
+    return v;
+  }
   // A small count for loops the fuzzer runs itself.
   int small(int n) { return static_cast<int>(below(static_cast<uint32_t>(n))); }
 
@@ -399,7 +407,7 @@ class Fuzzer {
   const T* vec(T (&storage)[N]) {
     for (T& v : storage) {
       if constexpr (std::is_floating_point_v<T>) v = static_cast<T>(in_.f());
-      else v = static_cast<T>(in_.i());
+      else v = static_cast<T>(in_.coordI());
     }
     return in_.byte() % 8 == 0 ? nullptr : storage;
   }
@@ -669,7 +677,7 @@ class Fuzzer {
       case 4: gl.Vertex4dv(vec(dv)); break;
       case 5: gl.Vertex2iv(vec(iv)); break;
       case 6: gl.Vertex3sv(null ? nullptr : sv); break;
-      case 7: CALL(Vertex4i, in_.i(), in_.i(), in_.i(), in_.i()); break;
+      case 7: CALL(Vertex4i, in_.coordI(), in_.coordI(), in_.coordI(), in_.coordI()); break;
       case 8: CALL(Vertex3d, in_.d(), in_.d(), in_.d()); break;
       default: {  // a strip of on-screen vertices, so that something is drawn
         const int n = 1 + in_.small(8);
