@@ -41,7 +41,7 @@ set(GLFF_SOURCES
   glff/api_arrays.cpp glff/api_attrib.cpp glff/api_fog.cpp glff/api_get.cpp glff/api_matrix.cpp glff/api_readpixels.cpp
   glff/api_state.cpp glff/api_stipple.cpp glff/api_vertex.cpp glff/clip.cpp glff/context.cpp
   glff/framebuffer.cpp glff/lighting.cpp glff/vertex_avx2.cpp glff/vertex_avx512.cpp glff/matrix.cpp glff/mesa_rules.cpp
-  glff/pipeline.cpp glff/raster.cpp glff/raster_avx2.cpp glff/raster_points_lines.cpp glff/raster_threads.cpp glff/transform.cpp
+  glff/api_texture.cpp glff/pipeline.cpp glff/raster.cpp glff/raster_avx2.cpp glff/raster_points_lines.cpp glff/raster_threads.cpp glff/transform.cpp
   glff/unimplemented.cpp glff/validate.cpp glff/api_dispatch.cpp glff/display_list.cpp glff/vbo_exec.cpp)
 add_library(glff_objects OBJECT ${GLFF_SOURCES})
 # Inside the libraries, calls to glff's own functions and to the templates it instantiates bind

@@ -162,8 +162,17 @@ void midPrimitiveCase(GL& gl, Rec<GL>& r, GLenum mode, int attr, int at, bool fl
 
 // --- 3. Draws longer than the 512 KiB vertex buffer (vbo_exec_vtx_wrap) ---
 template <class GL>
-void wrapCase(GL& gl, Rec<GL>& r, GLenum mode, int vertices, int extraFloats, int clipAt) {
+void wrapCase(GL& gl, Rec<GL>& r, GLenum mode, int vertices, int extraFloats, int clipAt, bool textured = false) {
   gl.ShadeModel(GL_SMOOTH);
+  if (textured) {
+    // glTexCoord2f joins the format: two more floats a vertex, so the buffer wraps elsewhere.
+    GLubyte tex[4 * 4 * 4];
+    for (int i = 0; i < 64; ++i) tex[i] = static_cast<GLubyte>(37 * i + 11);
+    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    gl.Enable(GL_TEXTURE_2D);
+  }
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LEQUAL);
   // Warm the buffer with a small draw first, so that the wrap point depends on what came before.
@@ -178,6 +187,7 @@ void wrapCase(GL& gl, Rec<GL>& r, GLenum mode, int vertices, int extraFloats, in
   for (int i = 0; i < vertices; ++i) {
     if (extraFloats >= 3) gl.Normal3f(0, 0, 1);
     if (extraFloats >= 6) gl.FogCoordf(0.1f);
+    if (textured) gl.TexCoord2f((i % 5) * 0.3f, (i % 9) * 0.2f);
     // Most of the geometry is zero-sized in a corner; every 97th primitive draws visibly.
     const bool visible = (i / 4) % 97 == 0;
     gl.Color3f((i % 7) / 7.0f, (i % 11) / 11.0f, (i % 13) / 13.0f);
@@ -340,14 +350,15 @@ int main(int argc, char** argv) {
   // clipped vertex before and after the wrap; line loops long enough to wrap twice.
   for (GLenum mode : kModes) {
     if (mode == GL_POINTS) continue;
-    for (int extra : {0, 3, 6}) {
-      const int floatsPerVertex = 3 + 3 + (extra >= 3 ? 3 : 0) + (extra >= 6 ? 1 : 0);
+    for (int extra : {0, 3, 6, 8}) {
+      const bool textured = extra == 8;  // the 6-float vertex with texture coordinates: 8 floats
+      const int floatsPerVertex = 3 + 3 + (extra >= 3 && !textured ? 3 : 0) + (extra == 6 ? 1 : 0) + (textured ? 2 : 0);
       const int wrapAt = (512 * 1024 - 3 * 24) / (4 * floatsPerVertex) - 1;
       for (int clipAt : {-1, wrapAt - 37, wrapAt + 101}) {
         const int n = mode == GL_LINE_LOOP ? 2 * wrapAt + 500 : wrapAt + 900;
         R.run("wrap mode " + std::to_string(mode) + " floats " + std::to_string(floatsPerVertex) + " clip " +
-                  std::to_string(clipAt),
-              s8, [&](auto& gl, auto& r) { wrapCase(gl, r, mode, n, extra, clipAt); });
+                  std::to_string(clipAt) + (textured ? " textured" : ""),
+              s8, [&](auto& gl, auto& r) { wrapCase(gl, r, mode, n, textured ? 0 : extra, clipAt, textured); });
       }
     }
   }

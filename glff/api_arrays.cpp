@@ -190,6 +190,7 @@ struct DrawSource {
   const ClientArray* secondary = nullptr;
   const ClientArray* edge = nullptr;
   const ClientArray* fog = nullptr;
+  const ClientArray* tex = nullptr;  // unit 0
 };
 
 // False when the draw must not read anything: an enabled array glff cannot read safely (null
@@ -203,7 +204,8 @@ bool drawSource(ContextImpl& c, DrawSource& s) {
   if (A[kSecondaryColorArray].enabled) s.secondary = &A[kSecondaryColorArray];
   if (A[kEdgeFlagArray].enabled) s.edge = &A[kEdgeFlagArray];
   if (A[kFogCoordArray].enabled) s.fog = &A[kFogCoordArray];
-  for (const ClientArray* a : {s.vertex, s.normal, s.color, s.secondary, s.edge, s.fog}) {
+  if (A[kTexCoordArray].enabled) s.tex = &A[kTexCoordArray];
+  for (const ClientArray* a : {s.vertex, s.normal, s.color, s.secondary, s.edge, s.fog, s.tex}) {
     if (a && !readable(*a)) {
       warnUnimplemented(a->pointer ? "array draws with a negative stride (drawn as nothing)"
                                    : "array draws from a null client pointer (drawn as nothing)");
@@ -222,16 +224,17 @@ void beginArrayDraw(ContextImpl& c, GLenum mode, bool indexed) {
 
 void endArrayDraw(ContextImpl& c, const DrawSource& s) {
   drawNow(c, (s.color ? kAttribColor : 0u) | (s.normal ? kAttribNormal : 0u) | (s.secondary ? kAttribSecondary : 0u) |
-                 (s.edge ? kAttribEdge : 0u) | (s.fog ? kAttribFog : 0u));
+                 (s.edge ? kAttribEdge : 0u) | (s.fog ? kAttribFog : 0u) | (s.tex ? kAttribTex0 : 0u));
 }
 
 // `outside`: llvmpipe's vertex fetch returns zeros out of bounds (draw_llvm.c fetch_vector), which is
 // what the vertices before element 0 of a glDrawArrays with a negative first vertex get.
 void emitVertex(ContextImpl& c, const DrawSource& s, int64_t i, bool outside = false) {
-  float pos[4] = {0, 0, 0, 1}, nrm[4] = {}, col[4] = {}, sec[4] = {}, fog[4] = {};
+  float pos[4] = {0, 0, 0, 1}, nrm[4] = {}, col[4] = {}, sec[4] = {}, fog[4] = {}, tex[4] = {};
   if (outside) {
     if (s.vertex) pos[3] = 0.0f;
   } else {
+    if (s.tex) fetchDraw(*s.tex, i, false, tex);
     if (s.vertex) fetchDraw(*s.vertex, i, false, pos);
     if (s.normal) fetchDraw(*s.normal, i, true, nrm);
     if (s.color) fetchDraw(*s.color, i, true, col);
@@ -261,6 +264,12 @@ void emitVertex(ContextImpl& c, const DrawSource& s, int64_t i, bool outside = f
   b.sb.push_back(k2[2]);
   b.fog.push_back(s.fog ? fog[0] : cur.fogCoord);
   b.edge.push_back(edge ? 1 : 0);
+  if (s.tex) {
+    b.s0.push_back(tex[0]);
+    b.t0.push_back(tex[1]);
+    b.r0.push_back(tex[2]);
+    b.q0.push_back(tex[3]);
+  }
   b.prims.back().count++;
 }
 
@@ -405,7 +414,6 @@ void setPointer(ContextImpl& c, ArrayIndex which, unsigned legal, GLint sizeMin,
 
 const char* capName(GLenum cap) {
   switch (cap) {
-    case GL_TEXTURE_COORD_ARRAY: return "GL_TEXTURE_COORD_ARRAY (texturing)";
     case GL_INDEX_ARRAY: return "GL_INDEX_ARRAY (colour-index mode)";
     default: return nullptr;
   }
@@ -434,7 +442,7 @@ void compileDraw(Context& self, GLenum mode, GLsizei count, GLenum modeError, El
   // would add nothing to the list but time (2^24 calls).
   const auto& A = c.arrays.a;
   bool reads = false;
-  for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kFogCoordArray, kEdgeFlagArray, kVertexArray})
+  for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kFogCoordArray, kEdgeFlagArray, kTexCoordArray, kVertexArray})
     reads |= A[k].enabled;
   listBegin(c, mode, /*noCurrentUpdate=*/true);
   if (reads)
@@ -643,7 +651,7 @@ void Context::exec_ArrayElement(GLint i) {
   ContextImpl& c = *impl_;
   auto& A = c.arrays.a;
   if (i < 0) return;  // Mesa would read before the arrays
-  for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kFogCoordArray, kEdgeFlagArray, kVertexArray}) {
+  for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kFogCoordArray, kEdgeFlagArray, kTexCoordArray, kVertexArray}) {
     if (A[k].enabled && !readable(A[k])) {
       warnUnimplemented(A[k].pointer ? "glArrayElement with a negative stride (ignored)"
                                      : "glArrayElement from a null client pointer (ignored)");
@@ -660,11 +668,20 @@ void Context::exec_ArrayElement(GLint i) {
   if (A[kSecondaryColorArray].enabled && fetchElement(A[kSecondaryColorArray], i, true, v))
     SecondaryColor3f(v[0], v[1], v[2]);
   if (A[kFogCoordArray].enabled && fetchElement(A[kFogCoordArray], i, false, v)) FogCoordf(v[0]);
+  // The texture coordinates by the array's size (VertexAttrib{1,2,3,4}fvNV).
+  if (A[kTexCoordArray].enabled && fetchElement(A[kTexCoordArray], i, false, v)) {
+    switch (A[kTexCoordArray].size) {
+      case 1: TexCoord1f(v[0]); break;
+      case 2: TexCoord2f(v[0], v[1]); break;
+      case 3: TexCoord3f(v[0], v[1], v[2]); break;
+      default: TexCoord4f(v[0], v[1], v[2], v[3]);
+    }
+  }
   if (A[kEdgeFlagArray].enabled) {
     const uint8_t* p = static_cast<const uint8_t*>(A[kEdgeFlagArray].pointer) + i * A[kEdgeFlagArray].effectiveStride();
     EdgeFlag(*p ? GL_TRUE : GL_FALSE);
   }
-  for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kVertexArray})
+  for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kTexCoordArray, kVertexArray})
     if (A[k].enabled && packedType(A[k].type)) warnUnimplemented("glArrayElement with packed 2_10_10_10 arrays (skipped)");
   if (A[kVertexArray].enabled && fetchElement(A[kVertexArray], i, false, v)) {
     switch (A[kVertexArray].size) {

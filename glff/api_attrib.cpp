@@ -104,6 +104,7 @@ void Context::exec_PushAttrib(GLbitfield mask) {
   if (stack.size() >= kMaxAttribDepth) return c.setError(GL_STACK_OVERFLOW);
   // The current values and the materials are saved after vbo has copied its format to them.
   if (mask & (GL_CURRENT_BIT | GL_LIGHTING_BIT)) c.flushCurrent();
+  if (mask & GL_TEXTURE_BIT) warnUnimplemented("glPushAttrib(GL_TEXTURE_BIT): texture bindings, parameters and environment are not saved");
   stack.push_back(AttribFrame{mask, c.popAttribState, c.current, enablesOf(c), c.lighting, c.matrixMode, c.lighting.normalize,
                               c.lighting.rescaleNormal, c.polygon, c.depth, c.colorOps, c.clearColor, c.dither,
                               c.viewport, c.scissor, c.pointSize, c.lineWidth, c.lineStipple, c.fog, c.hints,

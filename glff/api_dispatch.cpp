@@ -38,7 +38,7 @@ constexpr ListKind listKind(std::string_view n) {
     if (n == i) return ListKind::Immediate;
   if (startsWith(n, "Get") || startsWith(n, "Is") || endsWith(n, "Pointer")) return ListKind::Immediate;
   // The calls whose own code compiles them (Vertex2f, Color4ub, Normal3fv, SecondaryColor3f, Rectf, ...).
-  for (std::string_view p : {"Vertex", "Color", "Normal", "SecondaryColor"})
+  for (std::string_view p : {"Vertex", "Color", "Normal", "SecondaryColor", "TexCoord", "MultiTexCoord"})
     if (startsWith(n, p) && n.size() > p.size() && isDigit(n[p.size()])) return ListKind::SelfCompiled;
   constexpr std::string_view kVertex[] = {
       "Begin", "End", "EdgeFlag", "EdgeFlagv", "Materialf", "Materialfv", "Materiali", "Materialiv",
@@ -47,7 +47,8 @@ constexpr ListKind listKind(std::string_view n) {
       "Lightfv", "Lightiv", "LightModelfv", "LightModeliv", "LoadMatrixf", "LoadMatrixd", "MultMatrixf",
       "MultMatrixd", "LoadTransposeMatrixf", "LoadTransposeMatrixd", "MultTransposeMatrixf",
       "MultTransposeMatrixd", "Fogi", "Fogfv", "Fogiv", "PolygonStipple", "FogCoordf", "FogCoordfv", "FogCoordd",
-      "FogCoorddv", "ShadeModel"};
+      "FogCoorddv", "ShadeModel", "TexImage2D", "TexSubImage2D", "TexParameterfv", "TexParameteriv", "TexEnvfv",
+      "TexEnviv"};
   for (std::string_view v : kVertex)
     if (n == v) return ListKind::SelfCompiled;
   return ListKind::Command;
@@ -57,7 +58,7 @@ constexpr ListKind listKind(std::string_view n) {
 // implement, whose replay only reports so); any other command there is a compile-time
 // GL_INVALID_OPERATION (ASSERT_OUTSIDE_SAVE_BEGIN_END_AND_FLUSH).
 constexpr bool allowedInsideBeginEnd(std::string_view n) {
-  for (std::string_view p : {"TexCoord", "MultiTexCoord", "Index", "EvalCoord", "EvalPoint"})
+  for (std::string_view p : {"Index", "EvalCoord", "EvalPoint"})
     if (startsWith(n, p) && n.size() > p.size() && (isDigit(n[p.size()]) || n[p.size()] == 'f' ||
                                                     n[p.size()] == 'd' || n[p.size()] == 's' ||
                                                     n[p.size()] == 'i' || n[p.size()] == 'u'))

@@ -45,7 +45,6 @@ const std::map<GLenum, const char*>& storedOnlyCaps() {
       {GL_SAMPLE_COVERAGE, "GL_SAMPLE_COVERAGE"},
       {GL_STENCIL_TEST, "GL_STENCIL_TEST"},
       {GL_TEXTURE_1D, "GL_TEXTURE_1D"},
-      {GL_TEXTURE_2D, "GL_TEXTURE_2D"},
       {GL_TEXTURE_3D, "GL_TEXTURE_3D"},
       {GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP"},
       {GL_TEXTURE_GEN_S, "GL_TEXTURE_GEN_S"},
@@ -79,6 +78,7 @@ bool* capability(ContextImpl& c, GLenum cap) {
     case GL_POLYGON_OFFSET_POINT: return &c.polygon.offsetPoint;
     case GL_POLYGON_STIPPLE: return &c.polygon.stipple;
     case GL_LINE_STIPPLE: return &c.lineStipple.enabled;
+    case GL_TEXTURE_2D: return &c.storedCaps[GL_TEXTURE_2D];  // read there by validate.cpp
   }
   if (storedOnlyCaps().count(cap)) return &c.storedCaps[cap];
   return nullptr;

@@ -47,6 +47,27 @@ void setFogCoord(ContextImpl& c, float f) {
   attrib(c, kVboFog, kAttribFog, 1, &f, [=](Context& x) { x.FogCoordf(f); });
 }
 
+// glTexCoord and glMultiTexCoord of unit 0 with n components (the rest (0, 0, 0, 1)).
+void setTexCoord(ContextImpl& c, int n, float s, float t, float r, float q) {
+  const float v[4] = {s, t, n >= 3 ? r : 0.0f, n >= 4 ? q : 1.0f};
+  attrib(c, kVboTex0, kAttribTex0, n, v, [=](Context& x) {
+    switch (n) {
+      case 1: x.TexCoord1f(s); break;
+      case 2: x.TexCoord2f(s, t); break;
+      case 3: x.TexCoord3f(s, t, r); break;
+      default: x.TexCoord4f(s, t, r, q);
+    }
+  });
+}
+
+// vbo's MultiTexCoord takes the unit from the low three bits of the target, never an error
+// (vbo_attrib_tmp.h: (target & 0x7) + VBO_ATTRIB_TEX0). Units other than 0 are not implemented.
+void setMultiTexCoord(ContextImpl& c, GLenum target, int n, float s, float t, float r, float q) {
+  if ((target & 7u) == 0) return setTexCoord(c, n, s, t, r, q);
+  warnUnimplemented("texture coordinates of units other than 0 (glMultiTexCoord, ignored)");
+  c.setError(GL_INVALID_OPERATION);
+}
+
 // glVertex with n components (x, y, z, w as glVertex completes them).
 void vertex(ContextImpl& c, int n, float x, float y, float z, float w) {
   const float pos[4] = {x, y, z, w};
@@ -197,6 +218,76 @@ void Context::exec_FogCoordf(GLfloat f) { setFogCoord(*impl_, f); }
 void Context::exec_FogCoordfv(const GLfloat* f) { if (f) FogCoordf(*f); }
 void Context::exec_FogCoordd(GLdouble f) { setFogCoord(*impl_, static_cast<float>(f)); }
 void Context::exec_FogCoorddv(const GLdouble* f) { if (f) FogCoordd(*f); }
+
+// --- glTexCoord, glMultiTexCoord (unit 0) ---
+void Context::exec_TexCoord1d(GLdouble s) { setTexCoord(*impl_, 1, (float)s, 0, 0, 1); }
+void Context::exec_TexCoord1f(GLfloat s) { setTexCoord(*impl_, 1, s, 0, 0, 1); }
+void Context::exec_TexCoord1i(GLint s) { setTexCoord(*impl_, 1, (float)s, 0, 0, 1); }
+void Context::exec_TexCoord1s(GLshort s) { setTexCoord(*impl_, 1, s, 0, 0, 1); }
+void Context::exec_TexCoord2d(GLdouble s, GLdouble t) { setTexCoord(*impl_, 2, (float)s, (float)t, 0, 1); }
+void Context::exec_TexCoord2f(GLfloat s, GLfloat t) { setTexCoord(*impl_, 2, s, t, 0, 1); }
+void Context::exec_TexCoord2i(GLint s, GLint t) { setTexCoord(*impl_, 2, (float)s, (float)t, 0, 1); }
+void Context::exec_TexCoord2s(GLshort s, GLshort t) { setTexCoord(*impl_, 2, s, t, 0, 1); }
+void Context::exec_TexCoord3d(GLdouble s, GLdouble t, GLdouble r) { setTexCoord(*impl_, 3, (float)s, (float)t, (float)r, 1); }
+void Context::exec_TexCoord3f(GLfloat s, GLfloat t, GLfloat r) { setTexCoord(*impl_, 3, s, t, r, 1); }
+void Context::exec_TexCoord3i(GLint s, GLint t, GLint r) { setTexCoord(*impl_, 3, (float)s, (float)t, (float)r, 1); }
+void Context::exec_TexCoord3s(GLshort s, GLshort t, GLshort r) { setTexCoord(*impl_, 3, s, t, r, 1); }
+void Context::exec_TexCoord4d(GLdouble s, GLdouble t, GLdouble r, GLdouble q) {
+  setTexCoord(*impl_, 4, (float)s, (float)t, (float)r, (float)q);
+}
+void Context::exec_TexCoord4f(GLfloat s, GLfloat t, GLfloat r, GLfloat q) { setTexCoord(*impl_, 4, s, t, r, q); }
+void Context::exec_TexCoord4i(GLint s, GLint t, GLint r, GLint q) {
+  setTexCoord(*impl_, 4, (float)s, (float)t, (float)r, (float)q);
+}
+void Context::exec_TexCoord4s(GLshort s, GLshort t, GLshort r, GLshort q) { setTexCoord(*impl_, 4, s, t, r, q); }
+void Context::exec_TexCoord1dv(const GLdouble* v) { if (v) TexCoord1d(v[0]); }
+void Context::exec_TexCoord1fv(const GLfloat* v) { if (v) TexCoord1f(v[0]); }
+void Context::exec_TexCoord1iv(const GLint* v) { if (v) TexCoord1i(v[0]); }
+void Context::exec_TexCoord1sv(const GLshort* v) { if (v) TexCoord1s(v[0]); }
+void Context::exec_TexCoord2dv(const GLdouble* v) { if (v) TexCoord2d(v[0], v[1]); }
+void Context::exec_TexCoord2fv(const GLfloat* v) { if (v) TexCoord2f(v[0], v[1]); }
+void Context::exec_TexCoord2iv(const GLint* v) { if (v) TexCoord2i(v[0], v[1]); }
+void Context::exec_TexCoord2sv(const GLshort* v) { if (v) TexCoord2s(v[0], v[1]); }
+void Context::exec_TexCoord3dv(const GLdouble* v) { if (v) TexCoord3d(v[0], v[1], v[2]); }
+void Context::exec_TexCoord3fv(const GLfloat* v) { if (v) TexCoord3f(v[0], v[1], v[2]); }
+void Context::exec_TexCoord3iv(const GLint* v) { if (v) TexCoord3i(v[0], v[1], v[2]); }
+void Context::exec_TexCoord3sv(const GLshort* v) { if (v) TexCoord3s(v[0], v[1], v[2]); }
+void Context::exec_TexCoord4dv(const GLdouble* v) { if (v) TexCoord4d(v[0], v[1], v[2], v[3]); }
+void Context::exec_TexCoord4fv(const GLfloat* v) { if (v) TexCoord4f(v[0], v[1], v[2], v[3]); }
+void Context::exec_TexCoord4iv(const GLint* v) { if (v) TexCoord4i(v[0], v[1], v[2], v[3]); }
+void Context::exec_TexCoord4sv(const GLshort* v) { if (v) TexCoord4s(v[0], v[1], v[2], v[3]); }
+void Context::exec_MultiTexCoord1d(GLenum target, GLdouble s) { setMultiTexCoord(*impl_, target, 1, (float)s, 0, 0, 1); }
+void Context::exec_MultiTexCoord1dv(GLenum target, const GLdouble* v) { if (v) MultiTexCoord1d(target, v[0]); }
+void Context::exec_MultiTexCoord1f(GLenum target, GLfloat s) { setMultiTexCoord(*impl_, target, 1, s, 0, 0, 1); }
+void Context::exec_MultiTexCoord1fv(GLenum target, const GLfloat* v) { if (v) MultiTexCoord1f(target, v[0]); }
+void Context::exec_MultiTexCoord1i(GLenum target, GLint s) { setMultiTexCoord(*impl_, target, 1, (float)s, 0, 0, 1); }
+void Context::exec_MultiTexCoord1iv(GLenum target, const GLint* v) { if (v) MultiTexCoord1i(target, v[0]); }
+void Context::exec_MultiTexCoord1s(GLenum target, GLshort s) { setMultiTexCoord(*impl_, target, 1, s, 0, 0, 1); }
+void Context::exec_MultiTexCoord1sv(GLenum target, const GLshort* v) { if (v) MultiTexCoord1s(target, v[0]); }
+void Context::exec_MultiTexCoord2d(GLenum target, GLdouble s, GLdouble t) { setMultiTexCoord(*impl_, target, 2, (float)s, (float)t, 0, 1); }
+void Context::exec_MultiTexCoord2dv(GLenum target, const GLdouble* v) { if (v) MultiTexCoord2d(target, v[0], v[1]); }
+void Context::exec_MultiTexCoord2f(GLenum target, GLfloat s, GLfloat t) { setMultiTexCoord(*impl_, target, 2, s, t, 0, 1); }
+void Context::exec_MultiTexCoord2fv(GLenum target, const GLfloat* v) { if (v) MultiTexCoord2f(target, v[0], v[1]); }
+void Context::exec_MultiTexCoord2i(GLenum target, GLint s, GLint t) { setMultiTexCoord(*impl_, target, 2, (float)s, (float)t, 0, 1); }
+void Context::exec_MultiTexCoord2iv(GLenum target, const GLint* v) { if (v) MultiTexCoord2i(target, v[0], v[1]); }
+void Context::exec_MultiTexCoord2s(GLenum target, GLshort s, GLshort t) { setMultiTexCoord(*impl_, target, 2, s, t, 0, 1); }
+void Context::exec_MultiTexCoord2sv(GLenum target, const GLshort* v) { if (v) MultiTexCoord2s(target, v[0], v[1]); }
+void Context::exec_MultiTexCoord3d(GLenum target, GLdouble s, GLdouble t, GLdouble r) { setMultiTexCoord(*impl_, target, 3, (float)s, (float)t, (float)r, 1); }
+void Context::exec_MultiTexCoord3dv(GLenum target, const GLdouble* v) { if (v) MultiTexCoord3d(target, v[0], v[1], v[2]); }
+void Context::exec_MultiTexCoord3f(GLenum target, GLfloat s, GLfloat t, GLfloat r) { setMultiTexCoord(*impl_, target, 3, s, t, r, 1); }
+void Context::exec_MultiTexCoord3fv(GLenum target, const GLfloat* v) { if (v) MultiTexCoord3f(target, v[0], v[1], v[2]); }
+void Context::exec_MultiTexCoord3i(GLenum target, GLint s, GLint t, GLint r) { setMultiTexCoord(*impl_, target, 3, (float)s, (float)t, (float)r, 1); }
+void Context::exec_MultiTexCoord3iv(GLenum target, const GLint* v) { if (v) MultiTexCoord3i(target, v[0], v[1], v[2]); }
+void Context::exec_MultiTexCoord3s(GLenum target, GLshort s, GLshort t, GLshort r) { setMultiTexCoord(*impl_, target, 3, s, t, r, 1); }
+void Context::exec_MultiTexCoord3sv(GLenum target, const GLshort* v) { if (v) MultiTexCoord3s(target, v[0], v[1], v[2]); }
+void Context::exec_MultiTexCoord4d(GLenum target, GLdouble s, GLdouble t, GLdouble r, GLdouble q) { setMultiTexCoord(*impl_, target, 4, (float)s, (float)t, (float)r, (float)q); }
+void Context::exec_MultiTexCoord4dv(GLenum target, const GLdouble* v) { if (v) MultiTexCoord4d(target, v[0], v[1], v[2], v[3]); }
+void Context::exec_MultiTexCoord4f(GLenum target, GLfloat s, GLfloat t, GLfloat r, GLfloat q) { setMultiTexCoord(*impl_, target, 4, s, t, r, q); }
+void Context::exec_MultiTexCoord4fv(GLenum target, const GLfloat* v) { if (v) MultiTexCoord4f(target, v[0], v[1], v[2], v[3]); }
+void Context::exec_MultiTexCoord4i(GLenum target, GLint s, GLint t, GLint r, GLint q) { setMultiTexCoord(*impl_, target, 4, (float)s, (float)t, (float)r, (float)q); }
+void Context::exec_MultiTexCoord4iv(GLenum target, const GLint* v) { if (v) MultiTexCoord4i(target, v[0], v[1], v[2], v[3]); }
+void Context::exec_MultiTexCoord4s(GLenum target, GLshort s, GLshort t, GLshort r, GLshort q) { setMultiTexCoord(*impl_, target, 4, s, t, r, q); }
+void Context::exec_MultiTexCoord4sv(GLenum target, const GLshort* v) { if (v) MultiTexCoord4s(target, v[0], v[1], v[2], v[3]); }
 
 // --- glEdgeFlag ---
 void Context::exec_EdgeFlag(GLboolean flag) {

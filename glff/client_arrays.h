@@ -36,7 +36,7 @@ struct PixelStore {
 
 enum ArrayIndex : int {
   kVertexArray, kNormalArray, kColorArray, kSecondaryColorArray, kEdgeFlagArray,
-  kTexCoordArray,  // stored only: glff has no textures
+  kTexCoordArray,  // unit 0 (the only unit glff has)
   kIndexArray,     // stored only: colour-index mode does not exist
   kFogCoordArray,
   kArrayCount

@@ -26,6 +26,7 @@ void interpolate(ClipVertex& out, const ClipVertex& base, const ClipVertex& othe
   for (int s = 0; s < 4; ++s)
     for (int c = 0; c < 4; ++c) out.color[s][c] = base.color[s][c] + t * (other.color[s][c] - base.color[s][c]);
   out.fog = base.fog + t * (other.fog - base.fog);
+  for (int c = 0; c < 4; ++c) out.tex[c] = base.tex[c] + t * (other.tex[c] - base.tex[c]);
   out.mask = 0;
   out.id = kNewClipVertex;
   const float oow = 1.0f / out.clip[3];

@@ -19,6 +19,7 @@ const char* version() { return "0.1.0"; }
 void VertexBatch::clear() {
   for (auto* v : {&x, &y, &z, &w, &nx, &ny, &nz, &r, &g, &b, &a, &sr, &sg, &sb, &fog}) v->clear();
   edge.clear();
+  for (auto* v : {&s0, &t0, &r0, &q0}) v->clear();
   element.clear();
   ref.clear();
   for (auto& attr : mat)

@@ -18,6 +18,7 @@
 #include "display_list.h"
 #include "framebuffer.h"
 #include "state.h"
+#include "texture.h"
 #include "vbo_exec.h"
 
 namespace glff {
@@ -70,6 +71,7 @@ struct ContextImpl {
   GLbitfield popAttribState = 0;
   void changed(GLbitfield groups) { popAttribState |= groups; }
   ClientArrays arrays;  // vertex arrays, pixel store, client attribute stack (client_arrays.h)
+  TextureState textures;  // texture objects and unit 0 (texture.h)
   ListState lists;      // display lists and the one being compiled (display_list.h)
 
   GLenum matrixMode = GL_MODELVIEW;

@@ -24,6 +24,7 @@ void setAttrib(ListVertex& x, unsigned bit, const float* v) {
     case kAttribSecondary: std::copy(v, v + 3, x.secondary); break;
     case kAttribEdge: x.edge = v[0] != 0.0f; break;
     case kAttribFog: x.fog = v[0]; break;
+    case kAttribTex0: std::copy(v, v + 4, x.tex); break;
     default:
       for (int i = 0; i < kMaterialAttribs; ++i)
         if (bit == (kAttribMaterial0 << i)) std::copy(v, v + 4, x.material[i]);
@@ -224,6 +225,7 @@ struct ListCompiler {
     if (bits & kAttribSecondary) std::copy(from.secondary, from.secondary + 3, to.secondary);
     if (bits & kAttribEdge) to.edge = from.edge;
     if (bits & kAttribFog) to.fog = from.fog;
+    if (bits & kAttribTex0) std::copy(from.tex, from.tex + 4, to.tex);
     for (int i = 0; i < kMaterialAttribs; ++i)
       if (bits & (kAttribMaterial0 << i)) std::copy(from.material[i], from.material[i] + 4, to.material[i]);
   }
@@ -270,6 +272,12 @@ struct ListCompiler {
       b.sb.push_back(sec[2]);
       b.fog.push_back((n.format & kAttribFog) ? v.fog : cur.fogCoord);
       b.edge.push_back(((n.format & kAttribEdge) ? v.edge : cur.edgeFlag) ? 1 : 0);
+      if (n.format & kAttribTex0) {
+        b.s0.push_back(v.tex[0]);
+        b.t0.push_back(v.tex[1]);
+        b.r0.push_back(v.tex[2]);
+        b.q0.push_back(v.tex[3]);
+      }
       if ((n.format & kAttribMaterials))
         for (int m = 0; m < kMaterialAttribs; ++m)
           if (n.format & (kAttribMaterial0 << m))
@@ -304,6 +312,7 @@ struct ListCompiler {
     copy(kAttribSecondary, kVboColor1, v.secondary, 3);
     copy(kAttribFog, kVboFog, &v.fog, 1);
     copy(kAttribEdge, kVboEdgeFlag, &edge, 1);
+    copy(kAttribTex0, kVboTex0, v.tex, 4);
     for (int i = 0; i < kMaterialAttribs; ++i) copy(kAttribMaterial0 << i, kVboMat0 + i, v.material[i], 4);
     if (colorChanged && c.lighting.colorMaterialEnabled) c.updateColorMaterial();
   }
@@ -324,6 +333,7 @@ struct ListCompiler {
         if (n.format & kAttribSecondary) x.SecondaryColor3fv(v.secondary);
         if (n.format & kAttribFog) x.FogCoordf(v.fog);
         if (n.format & kAttribEdge) x.EdgeFlag(v.edge ? GL_TRUE : GL_FALSE);
+        if (n.format & kAttribTex0) x.TexCoord4fv(v.tex);
         x.Vertex4fv(v.pos);
       }
       if (p.end) x.End();

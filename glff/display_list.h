@@ -33,6 +33,7 @@ struct ListVertex {
   float secondary[3] = {0, 0, 0};
   float fog = 0;
   bool edge = true;
+  float tex[4] = {0, 0, 0, 1};
   float material[kMaterialAttribs][4] = {};
 };
 

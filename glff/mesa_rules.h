@@ -6,6 +6,9 @@
 // Mesa rounds twice; fused operations are spelled out with fmuladd() below.
 #pragma once
 
+#include <GL/gl.h>
+
+#include <algorithm>
 #include <bit>
 #include <cmath>
 #include <cstdint>
@@ -328,6 +331,87 @@ inline uint32_t clearDepthZ16(double z) {
 // glClear's colour: float_to_ubyte (u_math.h), numerically RNE(f * 255) inside (0, 1).
 inline uint8_t clearColorUnorm8(float f) { return floatToUnorm8(f); }
 
+
+// --- Texture sampling: llvmpipe's 2D sampler for one level, min = mag filter
+// (research/texturing/RULES.md has each rule's measurement). ---
+
+// lp_build_unsigned_norm_to_float: (float)x * (float)(1.0 / 255.0), not x / 255.
+inline float texelToFloat(uint8_t x) { return static_cast<float>(x) * static_cast<float>(1.0 / 255.0); }
+
+// lp_build_fract_safe: s - floor(s), kept below 1.
+inline float fractSafe(float s) {
+  const float f = s - lanes::Scalar::floorClamped(std::clamp(s, -2147483648.0f, 2147483520.0f));
+  return f < 0x1.fffffep-1f ? f : 0x1.fffffep-1f;  // NaN gives the bound
+}
+
+inline bool powerOfTwo(int n) { return (n & (n - 1)) == 0; }
+
+// The 8-bit sampler's nearest texel on one axis (lp_build_sample_wrap_nearest_int) for GL_REPEAT
+// (`repeat`) or GL_CLAMP_TO_EDGE; the float sampler's GL_CLAMP picks the same texel.
+inline int nearestTexel(float s, int n, bool repeat) {
+  if (repeat && !powerOfTwo(n)) return lanes::Scalar::truncate(fractSafe(s) * static_cast<float>(n));  // itrunc
+  const float u = s * static_cast<float>(n);
+  // lp_build_ifloor; cvttps2dq's INT_MIN where the float is out of int's range or NaN.
+  const int i = lanes::Scalar::truncate(lanes::Scalar::floorClamped(std::clamp(u, -2147483648.0f, 2147483520.0f)));
+  if (repeat) return i & (n - 1);
+  return std::clamp(i, 0, n - 1);
+}
+
+// The 8-bit sampler's linear texels and weight on one axis (lp_build_sample_wrap_linear_int):
+// i0, i1 and w in [0, 255], 8 fraction bits.
+inline void linearTexels8(float s, int n, bool repeat, int& i0, int& i1, int& w) {
+  int k;
+  if (repeat && !powerOfTwo(n)) k = iroundEven((fractSafe(s) * static_cast<float>(n)) * 256.0f) - 128;
+  else k = iroundEven(s * static_cast<float>(n << 8)) - 128;  // cvtps2dq, INT_MIN out of range
+  i0 = k >> 8;
+  w = k & 255;
+  if (repeat && powerOfTwo(n)) {
+    i0 &= n - 1;
+    i1 = (i0 + 1) & (n - 1);
+  } else if (repeat) {
+    if (i0 < 0) i0 = n - 1;
+    i0 = std::min(i0, n - 1);
+    i1 = i0 == n - 1 ? 0 : i0 + 1;
+  } else if (i0 >= 0 && i0 < n - 1) {
+    i1 = i0 + 1;
+  } else {
+    i0 = i1 = std::clamp(i0, 0, n - 1);
+  }
+}
+
+// lp_build_lerp on 8-bit channels with 8-bit weights (pmulhrsw): a + ((w (b - a) + 128) >> 8).
+inline int lerp8(int w, int a, int b) { return (a + ((w * (b - a) + 128) >> 8)) & 255; }
+
+// The float sampler's linear texels and weight on one axis (lp_build_sample_wrap_linear); a texel
+// index outside [0, n) under GL_CLAMP reads the border colour.
+inline void linearTexelsFloat(float s, int n, GLenum wrap, int& i0, int& i1, float& w) {
+  const float fn = static_cast<float>(n);
+  float u;
+  switch (wrap) {
+    case GL_CLAMP: u = std::clamp(s * fn, 0.0f, fn) - 0.5f; break;
+    case GL_REPEAT:
+      u = powerOfTwo(n) ? s * fn - 0.5f
+                        : (s - lanes::Scalar::floorClamped(std::clamp(s, -2147483648.0f, 2147483520.0f))) * fn - 0.5f;
+      break;
+    default: u = std::max(std::min(s * fn, fn) - 0.5f, 0.0f); break;  // GL_CLAMP_TO_EDGE
+  }
+  const float f = lanes::Scalar::floorClamped(std::clamp(u, -2147483648.0f, 2147483520.0f));
+  i0 = lanes::Scalar::truncate(f);
+  w = u - f;
+  if (wrap == GL_REPEAT) {
+    if (powerOfTwo(n)) {
+      i1 = (i0 + 1) & (n - 1);
+      i0 &= n - 1;
+    } else {
+      if (u < 0.0f) i0 = n - 1;
+      i1 = i0 + 1 >= n ? 0 : i0 + 1;
+    }
+  } else if (wrap == GL_CLAMP) {
+    i1 = i0 + 1;
+  } else {
+    i1 = std::min(i0 + 1, n - 1);
+  }
+}
 }  // namespace glff::mesa
 
 namespace glff::mesa {

@@ -625,6 +625,7 @@ void loadClipVertex(const VertexOutputs& out, uint32_t i, ClipVertex& v) {
   for (int s = 0; s < 4; ++s)
     for (int c = 0; c < 4; ++c) v.color[s][c] = out.color[s][c].empty() ? 0.0f : out.color[s][c][i];
   v.fog = out.fog.empty() ? 0.0f : out.fog[i];
+  for (int c = 0; c < 4; ++c) v.tex[c] = out.tex[c].empty() ? 0.0f : out.tex[c][i];
   v.mask = out.mask[i];
 }
 
@@ -634,6 +635,8 @@ void loadRasterVertex(const VertexOutputs& out, uint32_t i, unsigned slots, Clip
     if (slots & (1u << s))
       for (int c = 0; c < 4; ++c) v.color[s][c] = out.color[s][c][i];
   v.fog = out.fog.empty() ? 0.0f : out.fog[i];
+  if (!out.tex[0].empty())
+    for (int c = 0; c < 4; ++c) v.tex[c] = out.tex[c][i];
 }
 
 void drawBatch(ContextImpl& ctx) {
@@ -667,7 +670,7 @@ void drawBatch(ContextImpl& ctx) {
   if (!ctx.vertexOutputs[set]) ctx.vertexOutputs[set] = std::make_shared<VertexOutputs>();
   VertexOutputs& out = *ctx.vertexOutputs[set];
   const size_t n = batch.size();
-  out.resize(n, ds.key.enabled, ds.fogSource != FogSource::None);
+  out.resize(n, ds.key.enabled, ds.fogSource != FogSource::None, ds.texture.enabled);
   transformVertices(ds, batch, out);
   if (ds.key.enabled) {
     lightVertices(ds, batch, out);
@@ -681,6 +684,8 @@ void drawBatch(ContextImpl& ctx) {
   clampColors(ds, out, n);
   if (ctx.onVertices) ctx.onVertices(ctx, batch, out);
   if (ds.fogSource != FogSource::None) fogCoordinates(ds, batch, out);
+  if (ds.texture.enabled)
+    textureCoordinates(ds, batch, (ctx.perVertexAttribs & kAttribTex0) != 0, ctx.current.texCoord.data(), out);
   viewportAndClipMask(ds, out, n);
 
   const RasterState rs = makeRasterState(ctx, ds);

@@ -23,7 +23,8 @@ struct VertexOutputs {
   StageArray<float> nrm[3];    // lighting-space normal (only when lighting)
   StageArray<float> color[4][4];  // [ColorSlot][r,g,b,a], clamped to [0,1]
   StageArray<float> fog;          // the fog coordinate the fragment stage interpolates (with fog on)
-  void resize(size_t n, bool lit, bool fog);
+  StageArray<float> tex[4];       // unit 0's texture coordinates s, t, r, q (with texturing on)
+  void resize(size_t n, bool lit, bool fog, bool textured = false);
 };
 
 // A vertex as the clipper and the rasterizer see it: position plus the colours setup may read.
@@ -32,6 +33,7 @@ struct ClipVertex {
   float win[4];    // x, y, z, 1/w
   float color[4][4];
   float fog;       // fog coordinate, interpolated perspective-correctly whatever the shade model
+  float tex[4];    // unit 0's texture coordinates (with texturing on)
   uint32_t mask;
   uint8_t edgeflag;  // glEdgeFlag: may an unfilled polygon draw the edge that starts here
   // Which vertex of the draw module this is, for the vbuf stage's vertex sharing (the Assembler in
@@ -82,6 +84,10 @@ const VertexKernels* vertexKernels(VertexIsa isa);
 
 void clampColors(const DerivedState& ds, VertexOutputs& out, size_t n);
 void fogCoordinates(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out);
+// Unit 0's texture coordinates: the batch's (`perVertex`) or the current ones, through the texture
+// matrix when it is not the identity.
+void textureCoordinates(const DerivedState& ds, const VertexBatch& in, bool perVertex, const float current[4],
+                        VertexOutputs& out);
 void viewportAndClipMask(const DerivedState& ds, VertexOutputs& out, size_t n);
 void viewportAndClipMaskWith(VertexIsa isa, const DerivedState& ds, VertexOutputs& out, size_t n);
 

@@ -86,9 +86,8 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
   // llvmpipe's vertex_info (lp_state_derived.c compute_vertex_info): the position and every
   // fragment shader input, four floats each, and the back colours for two-sided lighting. Unlit
   // without a colour array the fragment program reads the colour as a constant (no COL0).
-  // Texture coordinates will join here when textures do.
   const int slots = 1 + (rs.constantColor ? 0 : 1) + (ds.colorSum ? 1 : 0) + (ds.fogSource != FogSource::None ? 1 : 0) +
-                    (twoSided ? (ds.colorSum ? 2 : 1) : 0);
+                    (twoSided ? (ds.colorSum ? 2 : 1) : 0) + (ds.texture.enabled ? 1 : 0);
   rs.vbufMaxVertices = 4096 / (16 * slots);
   rs.trianglePipeline = rs.drawStages && (rs.unfilled || rs.polyStipple || ctx.polygon.anyOffset() || rs.drawTwoSide);
 
@@ -121,8 +120,10 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
     }
   }
   const ColorOps& ops = rs.colorOps;
+  rs.texture = ds.texture;
   rs.spanShadable = ctx.fb.storage == ColorStorage::Unorm8 && !ops.alphaTest && !ops.blend && ops.colorMask[0] &&
-                    ops.colorMask[1] && ops.colorMask[2] && ops.colorMask[3] && !rs.polyStipple && !rs.fog;
+                    ops.colorMask[1] && ops.colorMask[2] && ops.colorMask[3] && !rs.polyStipple && !rs.fog &&
+                    !rs.texture.enabled;
   return rs;
 }
 
@@ -223,7 +224,7 @@ template <bool Fma>
   // coordinate is one whatever the shade model. constColor: flat shading's provoking colour, or
   // the constant current colour.
   const bool interpolated = !rs.flat && !rs.constantColor;
-  const bool perspective = interpolated || rs.fog;
+  const bool perspective = interpolated || rs.fog || rs.texture.enabled;
   sp.w = perspective ? ps.plane(v[0]->win[3], v[1]->win[3], v[2]->win[3]) : Plane{};
   if (rs.constantColor) {
     std::copy(rs.currentColor, rs.currentColor + 4, sp.constColor);
@@ -235,6 +236,15 @@ template <bool Fma>
                               attr(v[2], ch) * v[2]->win[3]);
   }
   if (rs.fog) fogPlane = ps.plane(v[0]->fog * v[0]->win[3], v[1]->fog * v[1]->win[3], v[2]->fog * v[2]->win[3]);
+  // Texture coordinates s, t, q: perspective-correct whatever the shade model.
+  Plane texPlanes[3] = {};
+  if (rs.texture.enabled) {
+    static constexpr int kComp[3] = {0, 1, 3};
+    for (int k = 0; k < 3; ++k) {
+      const int c = kComp[k];
+      texPlanes[k] = ps.plane(v[0]->tex[c] * v[0]->win[3], v[1]->tex[c] * v[1]->win[3], v[2]->tex[c] * v[2]->win[3]);
+    }
+  }
   // Polygon offset, computed by setup and added to every fragment's z.
   const float zOffset =
       rs.setupOffset ? mesa::setupDepthOffset(v[0]->win, v[1]->win, v[2]->win, ooa, rs.offsetFactor, rs.offsetUnits)
@@ -322,7 +332,28 @@ template <bool Fma>
         for (int ch = 0; ch < channels; ++ch) col[ch] = sp.color[ch].at<Fma>(fx, fy) * rw;
       }
       const float fogCoord = rs.fog ? fogPlane.at<Fma>(fx, fy) * rw : 0.0f;
-      shadeFragment<Fma>(rs, col, fogCoord, f.color);
+      float st[2] = {};
+      bool minified = false;
+      if (rs.texture.enabled) {
+        // s/q and t/q at a pixel, as the fragment program computes them there.
+        auto coords = [&](float px, float py, float out[2]) {
+          const float r = 1.0f / sp.w.at<Fma>(px, py);
+          const float stq[3] = {texPlanes[0].at<Fma>(px, py) * r, texPlanes[1].at<Fma>(px, py) * r,
+                                texPlanes[2].at<Fma>(px, py) * r};
+          divideByQ(stq, out);
+        };
+        coords(fx, fy, st);
+        if (rs.texture.lodSelect) {
+          // The pixel's 2x2 quad, at even coordinates from the top row (lp_rast's quads).
+          const float qx = static_cast<float>(x & ~1), qy = static_cast<float>(py & ~1);
+          float tl[2], tr[2], bl[2];
+          coords(qx, qy, tl);
+          coords(qx + 1, qy, tr);
+          coords(qx, qy + 1, bl);
+          minified = lodMinified(rs.texture, tl, tr, bl);
+        }
+      }
+      shadeFragment<Fma>(rs, col, fogCoord, st, minified, f.color);
       writeFragment(rs, f);
     }
   }

@@ -6,6 +6,7 @@
 #include "mesa_rules.h"
 #include "state.h"
 #include "pipeline.h"
+#include "texture.h"
 
 namespace glff {
 
@@ -72,6 +73,8 @@ struct RasterState {
   // The fragment state the span shader handles (raster_span.h): RGBA8, no alpha test, no blend,
   // every colour channel written, no polygon stipple, no fog. Decided once per draw.
   bool spanShadable = false;
+  // Texture unit 0 (validate.cpp): sampled per fragment by the fragment program.
+  TextureDraw texture;
 };
 
 RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds);

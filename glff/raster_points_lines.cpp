@@ -17,15 +17,19 @@ struct LinePlane {
   float at(float px, float py) const { return mesa::fmuladd(dady, py, mesa::fmuladd(dadx, px, a0)); }
 };
 
-void shadeAndWrite(const RasterState& rs, int px, int py, float z, const float* color, float fogCoord) {
+// `stq`: unit 0's interpolated s, t, q. Points and lines sample with the magnification filter (the
+// quad's minification choice is not implemented for them).
+void shadeAndWrite(const RasterState& rs, int px, int py, float z, const float* color, float fogCoord, const float* stq) {
   if (px < rs.x0 || px >= rs.x1 || py < rs.y0 || py >= rs.y1) return;
   if (rs.stippleLinesAndPoints && !rs.stippleKeeps(px, py)) return;
   Fragment f;
   f.x = px;
   f.y = py;
   f.z = z;
-  if (mesa::hostHasFma()) shadeFragment<true>(rs, color, fogCoord, f.color);
-  else shadeFragment<false>(rs, color, fogCoord, f.color);
+  float st[2] = {};
+  if (rs.texture.enabled) divideByQ(stq, st);
+  if (mesa::hostHasFma()) shadeFragment<true>(rs, color, fogCoord, st, false, f.color);
+  else shadeFragment<false>(rs, color, fogCoord, st, false, f.color);
   writeFragment(rs, f);
 }
 
@@ -41,6 +45,7 @@ inline float frac(float v) { return v - std::floor(v); }
 
 void rasterPoint(const RasterState& rs, const ClipVertex& v) {
   mesa::DenormalMode::set(true);
+  if (rs.texture.lodSelect) warnUnimplemented("textured points and lines with two filters (sampled with the magnification filter)");
   if (!std::isfinite(v.win[0]) || !std::isfinite(v.win[1])) return;
   float size = rs.pointSize;
   size = mesa::clampLikeMesa(size, 0.0f, 255.0f);  // st's CLAMP to [MinSize, MaxSize]: NaN gives 0
@@ -70,13 +75,15 @@ void rasterPoint(const RasterState& rs, const ClipVertex& v) {
   if (!rs.flat && !rs.constantColor)
     for (float& c : color) c = (c * v.win[3]) * rw;
   const float fogCoord = (v.fog * v.win[3]) * rw;
+  const float stq[3] = {(v.tex[0] * v.win[3]) * rw, (v.tex[1] * v.win[3]) * rw, (v.tex[3] * v.win[3]) * rw};
   for (int py = std::max(y0, rs.y0); py < std::min(y0 + iw, rs.y1); ++py)
     for (int px = std::max(x0, rs.x0); px < std::min(x0 + iw, rs.x1); ++px)
-      shadeAndWrite(rs, px, py, v.win[2], color, fogCoord);
+      shadeAndWrite(rs, px, py, v.win[2], color, fogCoord, stq);
 }
 
 void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v2) {
   mesa::DenormalMode::set(true);
+  if (rs.texture.lodSelect) warnUnimplemented("textured points and lines with two filters (sampled with the magnification filter)");
   const float x1 = v1.win[0], y1 = v1.win[1], x2 = v2.win[0], y2 = v2.win[1];
   if (!std::isfinite(x1) || !std::isfinite(y1) || !std::isfinite(x2) || !std::isfinite(y2)) return;
   float dx = x1 - x2, dy = y1 - y2;
@@ -182,13 +189,19 @@ void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v
   gatherColor(rs, v2, c2);
   const int channels = rs.colorSum ? 7 : 4;
   LinePlane colorPlanes[7];
-  LinePlane wPlane{}, fogPlane{};
+  LinePlane wPlane{}, fogPlane{}, texPlanes[3]{};
   const bool interpolated = !rs.flat && !rs.constantColor;
-  const bool perspective = interpolated || rs.fog;  // the fog coordinate is perspective-correct even when flat
+  // The fog and texture coordinates are perspective-correct even when flat.
+  const bool perspective = interpolated || rs.fog || rs.texture.enabled;
   if (perspective) wPlane = plane(v1.win[3], v2.win[3]);
   if (interpolated)
     for (int ch = 0; ch < channels; ++ch) colorPlanes[ch] = plane(c1[ch] * v1.win[3], c2[ch] * v2.win[3]);
   if (rs.fog) fogPlane = plane(v1.fog * v1.win[3], v2.fog * v2.win[3]);
+  if (rs.texture.enabled)
+    for (int k = 0; k < 3; ++k) {
+      const int c = k == 2 ? 3 : k;
+      texPlanes[k] = plane(v1.tex[c] * v1.win[3], v2.tex[c] * v2.win[3]);
+    }
 
   const int64_t minX = std::min({X[0], X[1], X[2], X[3]}), maxX = std::max({X[0], X[1], X[2], X[3]});
   const int64_t minY = std::min({Y[0], Y[1], Y[2], Y[3]}), maxY = std::max({Y[0], Y[1], Y[2], Y[3]});
@@ -210,7 +223,10 @@ void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v
         for (int ch = 0; ch < channels; ++ch) col[ch] = colorPlanes[ch].at(fx, fy) * rw;
       }
       const float fogCoord = rs.fog ? fogPlane.at(fx, fy) * rw : 0.0f;
-      shadeAndWrite(rs, px, py, zPlane.at(fx, fy), col, fogCoord);
+      float stq[3] = {};
+      if (rs.texture.enabled)
+        for (int k = 0; k < 3; ++k) stq[k] = texPlanes[k].at(fx, fy) * rw;
+      shadeAndWrite(rs, px, py, zPlane.at(fx, fy), col, fogCoord, stq);
     }
   }
 }
@@ -236,6 +252,7 @@ bool clipLine(ClipVertex& v0, ClipVertex& v1, uint32_t planes, const ClipWindow&
     for (int s = 0; s < 4; ++s)
       for (int c = 0; c < 4; ++c) out.color[s][c] = base.color[s][c] + t * (other.color[s][c] - base.color[s][c]);
     out.fog = base.fog + t * (other.fog - base.fog);
+    for (int c = 0; c < 4; ++c) out.tex[c] = base.tex[c] + t * (other.tex[c] - base.tex[c]);
     const float oow = 1.0f / out.clip[3];
     for (int i = 0; i < 3; ++i) out.win[i] = ((out.clip[i] * oow) * w.scale[i]) + w.translate[i];
     out.win[3] = oow;

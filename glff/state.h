@@ -111,6 +111,7 @@ enum VertexAttribBit : unsigned {
   kAttribEdge = 1u << 3,
   kAttribFog = 1u << 4,
   kAttribMaterial0 = 1u << 5,
+  kAttribTex0 = 1u << 15,  // texture coordinates of unit 0 (after the ten material bits)
 };
 constexpr int kMaterialAttribs = 10;
 constexpr unsigned kAttribMaterials = ((1u << kMaterialAttribs) - 1) * kAttribMaterial0;
@@ -247,6 +248,7 @@ struct Current {
   Vec3 normal{0, 0, 1};
   float fogCoord = 0;
   bool edgeFlag = true;
+  Vec4 texCoord{0, 0, 0, 1};  // unit 0
   bool operator==(const Current&) const = default;
 };
 
@@ -272,6 +274,9 @@ struct VertexBatch {
   StageArray<float> sr, sg, sb;     // secondary colour
   StageArray<float> fog;            // fog coordinate (glFogCoord)
   StageArray<uint8_t> edge;         // edge flag
+  // Texture coordinates of unit 0, only while they vary per vertex (kAttribTex0 in the draw's
+  // per-vertex attributes); otherwise the draw takes the current ones (Current::texCoord).
+  StageArray<float> s0, t0, r0, q0;
   // The array element of each vertex of an indexed array draw (glDrawElements), which the draw
   // module's vertex cache shares vertices by (pipeline.cpp); empty for other draws.
   StageArray<uint32_t> element;

@@ -9,7 +9,7 @@
 
 namespace glff {
 
-void VertexOutputs::resize(size_t n, bool lit, bool fogged) {
+void VertexOutputs::resize(size_t n, bool lit, bool fogged, bool textured) {
   for (auto& v : clip) v.resize(n);
   for (auto& v : win) v.resize(n);
   mask.resize(n);
@@ -21,6 +21,10 @@ void VertexOutputs::resize(size_t n, bool lit, bool fogged) {
     for (auto& v : slot) v.resize(n);
   if (fogged) fog.resize(n);
   else fog.clear();  // keeps the capacity; empty says "no fog" to the assembler
+  for (auto& v : tex) {
+    if (textured) v.resize(n);
+    else v.clear();
+  }
 }
 
 // Whole groups of lanes in the ISA's kernel, the rest in the scalar one: the same bits.
@@ -61,6 +65,26 @@ void fogCoordinates(const DerivedState& ds, const VertexBatch& in, VertexOutputs
         break;
     }
     out.fog[i] = f;
+  }
+}
+
+void textureCoordinates(const DerivedState& ds, const VertexBatch& in, bool perVertex, const float current[4],
+                        VertexOutputs& out) {
+  const size_t n = in.size();
+  for (size_t i = 0; i < n; ++i) {
+    float s = current[0], t = current[1], r = current[2], q = current[3];
+    if (perVertex) s = in.s0[i], t = in.t0[i], r = in.r0[i], q = in.q0[i];
+    if (ds.texMatrix) {
+      // emit_transpose_matrix_transform_vec4, as for the position (rowTransform).
+      const float* m = ds.texMatrixM;
+      const float v[4] = {rowTransform(m, 0, s, t, r, q), rowTransform(m, 1, s, t, r, q), rowTransform(m, 2, s, t, r, q),
+                          rowTransform(m, 3, s, t, r, q)};
+      s = v[0], t = v[1], r = v[2], q = v[3];
+    }
+    out.tex[0][i] = s;
+    out.tex[1][i] = t;
+    out.tex[2][i] = r;
+    out.tex[3][i] = q;
   }
 }
 

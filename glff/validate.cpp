@@ -1,5 +1,8 @@
 #include "validate.h"
 
+#include <algorithm>
+#include <cstring>
+
 #include <sstream>
 
 #include "mesa_rules.h"
@@ -55,6 +58,87 @@ void viewportTransform(const ContextImpl& ctx, DerivedState& out) {
 
 }  // namespace
 
+namespace {
+
+bool capOn(const ContextImpl& c, GLenum cap) {
+  const auto it = c.storedCaps.find(cap);
+  return it != c.storedCaps.end() && it->second;
+}
+
+// _mesa_test_texobj_completeness for a 2D texture: the base level defined, and with a mipmap
+// minification filter every level down to 1x1 (or the max level), each half the one above, of the
+// same internal format.
+bool complete2D(const TextureObject& t) {
+  if (t.baseLevel >= kMaxTextureLevels || t.baseLevel > t.maxLevel) return false;
+  const TextureImage& base = t.levels[t.baseLevel];
+  if (!base.defined()) return false;
+  if (t.minFilter == GL_NEAREST || t.minFilter == GL_LINEAR) return true;
+  int w = base.width, h = base.height;
+  for (int level = t.baseLevel + 1; level <= std::min(t.maxLevel, kMaxTextureLevels - 1) && (w > 1 || h > 1); ++level) {
+    w = std::max(w / 2, 1);
+    h = std::max(h / 2, 1);
+    const TextureImage& img = t.levels[level];
+    if (img.width != w || img.height != h || img.internalFormat != base.internalFormat || img.border != base.border)
+      return false;
+  }
+  return true;
+}
+
+// What the fragment program samples on unit 0 (texstate.c update_texture_state): the enabled
+// target of highest priority (cube map, 3D, 2D, 1D); only 2D is implemented.
+void validateTexture(ContextImpl& ctx, DerivedState& out) {
+  TextureDraw& td = out.texture;
+  td = TextureDraw{};
+  const bool on2D = capOn(ctx, GL_TEXTURE_2D);
+  const bool onOther = capOn(ctx, GL_TEXTURE_1D) || capOn(ctx, GL_TEXTURE_3D) || capOn(ctx, GL_TEXTURE_CUBE_MAP);
+  if (onOther) warnUnimplemented("1D, 3D and cube-map texturing (drawn with the 2D texture, or untextured)");
+  if (!on2D) return;
+  const TextureObject& t = *ctx.textures.unit.bound2D;
+  // An incomplete texture leaves the unit off, as if disabled (update_ff_texture_state takes the
+  // enabled targets that are complete; measured against OSMesa for every environment).
+  if (!complete2D(t)) return;
+  td.enabled = true;
+  td.envMode = ctx.textures.unit.envMode;
+  // The environment colour reaches the fragment program clamped to [0, 1], with a float buffer too
+  // (measured: conformance/scenes/texture/env-blend-rgb-linear-float-out-of-range-color.scene).
+  for (int k = 0; k < 4; ++k) td.envColor[k] = mesa::saturate(ctx.textures.unit.envColor[k]);
+  Matrix& tm = ctx.texture.top();
+  tm.analyse();
+  out.texMatrix = tm.type != MatrixType::Identity;
+  std::memcpy(out.texMatrixM, tm.m, sizeof out.texMatrixM);
+  td.image = &t.levels[t.baseLevel];
+  td.filter = t.magFilter;
+  td.wrapS = t.wrapS;
+  td.wrapT = t.wrapT;
+  const bool mipmapped = t.minFilter != GL_NEAREST && t.minFilter != GL_LINEAR;
+  if (mipmapped) {
+    warnUnimplemented("mipmapped minification filters (sampled from the base level with the magnification filter)");
+  } else if (t.minFilter != t.magFilter) {
+    if (td.wrapS == GL_CLAMP || td.wrapT == GL_CLAMP)
+      warnUnimplemented("GL_CLAMP with a minification filter other than the magnification filter (llvmpipe's paired-quad rule)");
+    td.lodSelect = true;
+    td.minFilter = t.minFilter;
+  }
+  if (!oneOf(td.wrapS, {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE}) || !oneOf(td.wrapT, {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE}))
+    warnUnimplemented("GL_CLAMP_TO_BORDER and GL_MIRRORED_REPEAT (sampled as GL_CLAMP_TO_EDGE)");
+  // The border colour as the sampler sees it: clamped, then swizzled like a texel of the base
+  // format (RGB: R, G, B, 1; L: R, R, R, 1; A: 0, 0, 0, A; I: R, R, R, R; LA: R, R, R, A).
+  float b[4];
+  for (int k = 0; k < 4; ++k) b[k] = mesa::saturate(t.borderColor[k]);
+  switch (td.image->baseFormat) {
+    case GL_RGB: b[3] = 1; break;
+    case GL_LUMINANCE: b[1] = b[2] = b[0], b[3] = 1; break;
+    case GL_ALPHA: b[0] = b[1] = b[2] = 0; break;
+    case GL_INTENSITY: b[1] = b[2] = b[3] = b[0]; break;
+    case GL_LUMINANCE_ALPHA: b[1] = b[2] = b[0]; break;
+  }
+  std::copy(b, b + 4, td.borderColor);
+  if (!oneOf(td.envMode, {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD}))
+    warnUnimplemented("GL_COMBINE texture environments (drawn as GL_MODULATE)");
+}
+
+}  // namespace
+
 void validate(ContextImpl& ctx, DerivedState& out) {
   Matrix& mv = ctx.modelview.top();
   Matrix& proj = ctx.projection.top();
@@ -79,6 +163,8 @@ void validate(ContextImpl& ctx, DerivedState& out) {
   }
   // llvmpipe_update_derived builds the setup key before draw_vbo turns on flush-to-zero.
   out.setupOffsetUnits = mesa::offsetUnits(ctx.polygon.offsetUnits, ctx.fb.depthBits);
+
+  validateTexture(ctx, out);
 
   out.precision = ctx.config.precision;
   const Lighting& L = ctx.lighting;

@@ -84,6 +84,13 @@ struct DerivedState {
   // the fragment program's fog constants and the polygon-offset units of llvmpipe's setup.
   mesa::FogConstants fogConstants{};
   float setupOffsetUnits = 0.0f;
+
+  // Texture unit 0 as the fragment program samples it (texture.h); with it on, the vertex program
+  // outputs the texture coordinates, through the texture matrix when that is not the identity
+  // (ffvertex_prog.c build_texture_transform, texmat_enabled).
+  TextureDraw texture;
+  bool texMatrix = false;
+  float texMatrixM[16] = {};
 };
 
 void validate(ContextImpl& ctx, DerivedState& out);

@@ -29,6 +29,7 @@ void currentAttrib(const ContextImpl& c, int a, float out[4]) {
     case kVboColor1: std::copy(cur.secondaryColor.begin(), cur.secondaryColor.end(), out); return;
     case kVboFog: out[0] = cur.fogCoord, out[1] = 0, out[2] = 0, out[3] = 1; return;
     case kVboEdgeFlag: out[0] = cur.edgeFlag ? 1.0f : 0.0f, out[1] = 0, out[2] = 0, out[3] = 1; return;
+    case kVboTex0: std::copy(cur.texCoord.begin(), cur.texCoord.end(), out); return;
     default: {
       const int m = a - kVboMat0;
       const Vec4 v = c.lighting.material[m & 1].property(m / 2);
@@ -45,6 +46,7 @@ void setCurrentAttrib(ContextImpl& c, int a, const float v[4]) {
     case kVboColor1: std::copy(v, v + 4, cur.secondaryColor.begin()); return;
     case kVboFog: cur.fogCoord = v[0]; return;
     case kVboEdgeFlag: cur.edgeFlag = v[0] != 0.0f; return;
+    case kVboTex0: std::copy(v, v + 4, cur.texCoord.begin()); return;
     default: {
       const int m = a - kVboMat0;
       c.lighting.material[m & 1].setProperty(m / 2, v);
@@ -62,6 +64,7 @@ unsigned drawAttribs(const VboExec& e) {
   if (e.inFormat(kVboColor1)) bits |= kAttribSecondary;
   if (e.inFormat(kVboFog)) bits |= kAttribFog;
   if (e.inFormat(kVboEdgeFlag)) bits |= kAttribEdge;
+  if (e.inFormat(kVboTex0)) bits |= kAttribTex0;
   for (int m = 0; m < kMaterialAttribs; ++m)
     if (e.inFormat(kVboMat0 + m)) bits |= kAttribMaterial0 << m;
   return bits;
@@ -94,6 +97,7 @@ VboVertex formatVertex(const ContextImpl& c, const float pos[4]) {
   float edge;
   take(kVboEdgeFlag, &edge, 1);
   v.edge = edge != 0.0f;
+  take(kVboTex0, v.tex, 4);
   for (int m = 0; m < kMaterialAttribs; ++m)
     if (e.inFormat(kVboMat0 + m)) clean4(v.material[m], e.size[kVboMat0 + m], e.value[kVboMat0 + m]);
   return v;
@@ -118,6 +122,12 @@ VboVertex formatVertex(const ContextImpl& c, const float pos[4]) {
   b.sb.push_back(v.secondary[2]);
   b.fog.push_back(v.fog);
   b.edge.push_back(v.edge);
+  if (c.vbo.inFormat(kVboTex0)) {
+    b.s0.push_back(v.tex[0]);
+    b.t0.push_back(v.tex[1]);
+    b.r0.push_back(v.tex[2]);
+    b.q0.push_back(v.tex[3]);
+  }
   for (int m = 0; m < kMaterialAttribs; ++m)
     if (c.vbo.inFormat(kVboMat0 + m))
       for (int ch = 0; ch < 4; ++ch) b.mat[m][ch].push_back(v.material[m][ch]);
@@ -132,6 +142,8 @@ VboVertex batchVertex(const ContextImpl& c, uint32_t i) {
   v.secondary[0] = b.sr[i], v.secondary[1] = b.sg[i], v.secondary[2] = b.sb[i];
   v.fog = b.fog[i];
   v.edge = b.edge[i];
+  if (c.vbo.inFormat(kVboTex0)) v.tex[0] = b.s0[i], v.tex[1] = b.t0[i], v.tex[2] = b.r0[i], v.tex[3] = b.q0[i];
+  else std::copy(c.current.texCoord.begin(), c.current.texCoord.end(), v.tex);
   for (int m = 0; m < kMaterialAttribs; ++m)
     if (c.vbo.inFormat(kVboMat0 + m))
       for (int ch = 0; ch < 4; ++ch) v.material[m][ch] = b.mat[m][ch][i];
@@ -281,6 +293,7 @@ void wrapUpgradeVertex(ContextImpl& c, int a, int newSize) {
       case kVboColor1: std::copy(t, t + 3, v.secondary); break;
       case kVboFog: v.fog = t[0]; break;
       case kVboEdgeFlag: v.edge = t[0] != 0.0f; break;
+      case kVboTex0: std::copy(t, t + 4, v.tex); break;
       default:
         if (a - kVboMat0 < kMaterialAttribs) std::copy(t, t + 4, v.material[a - kVboMat0]);
     }

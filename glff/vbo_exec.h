@@ -45,6 +45,7 @@ enum VboAttrib : int {
   kVboColor1,
   kVboFog,
   kVboEdgeFlag,
+  kVboTex0,
   kVboMat0,
   kVboMatIndexes = kVboMat0 + 10,  // GL_COLOR_INDEXES, front and back: in the format, never drawn
   kVboAttribCount = kVboMat0 + 12,
@@ -65,6 +66,7 @@ constexpr uint32_t kBeginEndBufferSize = 512 * 1024;
 struct VboVertex {
   float pos[4], normal[3], color[4], secondary[3], fog;
   uint8_t edge;
+  float tex[4];
   float material[kMaterialAttribs][4];
 };
 

@@ -121,7 +121,7 @@ TEST(Api, UnimplementedEntryPointsRecordInvalidOperation) {
   Context gl;
   gl.Accum(GL_ACCUM, 0.5f);
   EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
-  EXPECT_EQ(gl.IsTexture(1), GL_FALSE);
+  EXPECT_EQ(gl.IsQuery(1), GL_FALSE);
   EXPECT_EQ(gl.GetError(), static_cast<GLenum>(GL_INVALID_OPERATION));
 }
 

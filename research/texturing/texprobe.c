@@ -16,6 +16,7 @@
  *   ortho                     (glOrtho(0,W,0,H,-1,1); otherwise identity)
  *   pquads N                  (N per-pixel quads follow:
  *                              x y  s t  r g b a    -- constant attributes)
+ *   pquads4 N                (like pquads with x y s t r q r g b a, glTexCoord4f)
  *   tris N                    (N triangles follow, 3 vertices each:
  *                              x y z w  s t r q  cr cg cb ca)
  *   hexfloats                 (subsequent float tokens may be C99 hex floats;
@@ -113,6 +114,18 @@ int main(int argc, char **argv) {
         float c[4]; for (int k = 0; k < 4; k++) c[k] = nextf();
         glColor4fv(c);
         glTexCoord2f(s, tt);
+        glVertex2f(x, y); glVertex2f(x + 1, y); glVertex2f(x + 1, y + 1); glVertex2f(x, y + 1);
+      }
+      glEnd();
+    } else if (!strcmp(t, "pquads4")) {   /* x y s t r q cr cg cb ca */
+      long n = nexti();
+      glBegin(GL_QUADS);
+      for (long i = 0; i < n; i++) {
+        float x = nextf(), y = nextf();
+        float tc[4]; for (int k = 0; k < 4; k++) tc[k] = nextf();
+        float c[4]; for (int k = 0; k < 4; k++) c[k] = nextf();
+        glColor4fv(c);
+        glTexCoord4fv(tc);
         glVertex2f(x, y); glVertex2f(x + 1, y); glVertex2f(x + 1, y + 1); glVertex2f(x, y + 1);
       }
       glEnd();

@@ -1,0 +1,662 @@
+// Texture objects, images, parameters and the environment of unit 0 (main/texobj.c, teximage.c,
+// texparam.c, texenv.c as Mesa 22.3 runs them with llvmpipe). 2D textures of the GL 1.x 8-bit
+// formats from GL_UNSIGNED_BYTE or GL_FLOAT client data; the other targets and types warn and
+// record GL_INVALID_OPERATION.
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+
+#include "context_impl.h"
+#include "display_list.h"
+#include "mesa_rules.h"
+
+namespace glff {
+
+TextureState::TextureState()
+    : default1D(std::make_shared<TextureObject>()),
+      default2D(std::make_shared<TextureObject>()),
+      default3D(std::make_shared<TextureObject>()),
+      defaultCube(std::make_shared<TextureObject>()) {
+  default1D->target = GL_TEXTURE_1D;
+  default2D->target = GL_TEXTURE_2D;
+  default3D->target = GL_TEXTURE_3D;
+  defaultCube->target = GL_TEXTURE_CUBE_MAP;
+  unit.bound1D = default1D;
+  unit.bound2D = default2D;
+  unit.bound3D = default3D;
+  unit.boundCube = defaultCube;
+}
+
+namespace {
+
+// The base format of a GL 1.x internal format (teximage.c _mesa_base_tex_format), 0 if invalid.
+// `eightBits`: llvmpipe stores it with 8 bits per channel (st_format.c's choices for these).
+GLenum baseFormatOf(GLint internal, bool& eightBits) {
+  eightBits = true;
+  switch (internal) {
+    case 1: case GL_LUMINANCE: case GL_LUMINANCE8: return GL_LUMINANCE;
+    case 2: case GL_LUMINANCE_ALPHA: case GL_LUMINANCE8_ALPHA8: return GL_LUMINANCE_ALPHA;
+    case 3: case GL_RGB: case GL_RGB8: return GL_RGB;
+    case 4: case GL_RGBA: case GL_RGBA8: return GL_RGBA;
+    case GL_ALPHA: case GL_ALPHA8: return GL_ALPHA;
+    case GL_INTENSITY: case GL_INTENSITY8: return GL_INTENSITY;
+  }
+  eightBits = false;
+  switch (internal) {
+    case GL_LUMINANCE4: case GL_LUMINANCE12: case GL_LUMINANCE16: return GL_LUMINANCE;
+    case GL_LUMINANCE4_ALPHA4: case GL_LUMINANCE6_ALPHA2: case GL_LUMINANCE12_ALPHA4: case GL_LUMINANCE12_ALPHA12:
+    case GL_LUMINANCE16_ALPHA16: return GL_LUMINANCE_ALPHA;
+    case GL_R3_G3_B2: case GL_RGB4: case GL_RGB5: case GL_RGB10: case GL_RGB12: case GL_RGB16: return GL_RGB;
+    case GL_RGBA2: case GL_RGBA4: case GL_RGB5_A1: case GL_RGB10_A2: case GL_RGBA12: case GL_RGBA16: return GL_RGBA;
+    case GL_ALPHA4: case GL_ALPHA12: case GL_ALPHA16: return GL_ALPHA;
+    case GL_INTENSITY4: case GL_INTENSITY12: case GL_INTENSITY16: return GL_INTENSITY;
+  }
+  return 0;
+}
+
+// Components of a client pixel format, 0 for one glTexImage does not take.
+int formatComponents(GLenum format) {
+  switch (format) {
+    case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE: return 1;
+    case GL_LUMINANCE_ALPHA: return 2;
+    case GL_RGB: case GL_BGR: return 3;
+    case GL_RGBA: case GL_BGRA: return 4;
+  }
+  return 0;
+}
+
+bool validType(GLenum type) {
+  return oneOf(type, {GL_UNSIGNED_BYTE, GL_BYTE, GL_UNSIGNED_SHORT, GL_SHORT, GL_UNSIGNED_INT, GL_INT, GL_FLOAT,
+                      GL_HALF_FLOAT, GL_UNSIGNED_BYTE_3_3_2, GL_UNSIGNED_BYTE_2_3_3_REV, GL_UNSIGNED_SHORT_5_6_5,
+                      GL_UNSIGNED_SHORT_5_6_5_REV, GL_UNSIGNED_SHORT_4_4_4_4, GL_UNSIGNED_SHORT_4_4_4_4_REV,
+                      GL_UNSIGNED_SHORT_5_5_5_1, GL_UNSIGNED_SHORT_1_5_5_5_REV, GL_UNSIGNED_INT_8_8_8_8,
+                      GL_UNSIGNED_INT_8_8_8_8_REV, GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV});
+}
+
+// A client image converted to what the texture stores: `w` x `h` texels of `base` (RGBA bytes, the
+// base format's expansion). Source groups become R, G, B, A with (0, 0, 0, 1) for what they lack and
+// luminance copied to R, G and B (GL 1.5 section 3.6.4); floats become bytes as Mesa's
+// _mesa_float_to_unorm does (clamp, then x * 255 rounded to even).
+std::vector<uint8_t> unpackImage(const PixelStore& ps, int w, int h, GLenum format, GLenum type, const void* pixels,
+                                 GLenum base) {
+  std::vector<uint8_t> out(size_t(w) * size_t(h) * 4);
+  const int n = formatComponents(format);
+  const int bytes = type == GL_FLOAT ? 4 : 1;
+  const int64_t rowPixels = ps.rowLength > 0 ? ps.rowLength : w;
+  const int64_t elem = int64_t(n) * bytes;
+  int64_t rowStride = rowPixels * elem;
+  if (bytes < ps.alignment) rowStride = (rowStride + ps.alignment - 1) / ps.alignment * ps.alignment;
+  const uint8_t* src = static_cast<const uint8_t*>(pixels) + int64_t(ps.skipRows) * rowStride + int64_t(ps.skipPixels) * elem;
+  auto channel = [&](const uint8_t* p, int k) -> uint8_t {
+    if (type == GL_UNSIGNED_BYTE) return p[k];
+    uint8_t b[4];
+    std::memcpy(b, p + 4 * k, 4);
+    if (ps.swapBytes) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
+    float f;
+    std::memcpy(&f, b, 4);
+    return mesa::floatToUnorm8(f);  // _mesa_float_to_unorm: the colour write's rule
+  };
+  for (int y = 0; y < h; ++y) {
+    const uint8_t* row = src + y * rowStride;
+    for (int x = 0; x < w; ++x) {
+      const uint8_t* p = row + x * elem;
+      uint8_t rgba[4] = {0, 0, 0, 255};
+      switch (format) {
+        case GL_RED: rgba[0] = channel(p, 0); break;
+        case GL_GREEN: rgba[1] = channel(p, 0); break;
+        case GL_BLUE: rgba[2] = channel(p, 0); break;
+        case GL_ALPHA: rgba[3] = channel(p, 0); break;
+        case GL_LUMINANCE: rgba[0] = rgba[1] = rgba[2] = channel(p, 0); break;
+        case GL_LUMINANCE_ALPHA: rgba[0] = rgba[1] = rgba[2] = channel(p, 0), rgba[3] = channel(p, 1); break;
+        case GL_RGB: for (int k = 0; k < 3; ++k) rgba[k] = channel(p, k); break;
+        case GL_BGR: for (int k = 0; k < 3; ++k) rgba[2 - k] = channel(p, k); break;
+        case GL_RGBA: for (int k = 0; k < 4; ++k) rgba[k] = channel(p, k); break;
+        case GL_BGRA: rgba[2] = channel(p, 0), rgba[1] = channel(p, 1), rgba[0] = channel(p, 2), rgba[3] = channel(p, 3); break;
+      }
+      uint8_t* t = &out[(size_t(y) * w + x) * 4];
+      switch (base) {
+        case GL_RGBA: std::copy(rgba, rgba + 4, t); break;
+        case GL_RGB: t[0] = rgba[0], t[1] = rgba[1], t[2] = rgba[2], t[3] = 255; break;
+        case GL_LUMINANCE: t[0] = t[1] = t[2] = rgba[0], t[3] = 255; break;
+        case GL_LUMINANCE_ALPHA: t[0] = t[1] = t[2] = rgba[0], t[3] = rgba[3]; break;
+        case GL_ALPHA: t[0] = t[1] = t[2] = 0, t[3] = rgba[3]; break;
+        default: t[0] = t[1] = t[2] = t[3] = rgba[0]; break;  // GL_INTENSITY
+      }
+    }
+  }
+  return out;
+}
+
+std::shared_ptr<TextureObject>* boundSlot(ContextImpl& c, GLenum target) {
+  TextureUnit& u = c.textures.unit;
+  switch (target) {
+    case GL_TEXTURE_1D: return &u.bound1D;
+    case GL_TEXTURE_2D: return &u.bound2D;
+    case GL_TEXTURE_3D: return &u.bound3D;
+    case GL_TEXTURE_CUBE_MAP: return &u.boundCube;
+  }
+  return nullptr;
+}
+
+// The texture a parameter call names, or null with GL_INVALID_ENUM.
+TextureObject* parameterTarget(ContextImpl& c, GLenum target) {
+  std::shared_ptr<TextureObject>* slot = boundSlot(c, target);
+  if (!slot) {
+    c.setError(GL_INVALID_ENUM);
+    return nullptr;
+  }
+  return slot->get();
+}
+
+// The bound unit is unit 0: other units warn (they are not implemented) and record GL_INVALID_OPERATION.
+bool unitZero(ContextImpl& c, const char* what) {
+  if (c.textures.activeUnit == GL_TEXTURE0) return true;
+  warnUnimplemented(what);
+  c.setError(GL_INVALID_OPERATION);
+  return false;
+}
+
+// glTexParameter*v after the target check (set_tex_parameteri / set_tex_parameterf).
+void texParameter(ContextImpl& c, TextureObject& t, GLenum pname, const float* v) {
+  const GLenum e = static_cast<GLenum>(static_cast<GLint>(v[0]));
+  auto set = [&](GLenum& field, std::initializer_list<GLenum> allowed) {
+    if (!oneOf(e, allowed)) return c.setError(GL_INVALID_ENUM);
+    setState(c, GL_TEXTURE_BIT, field, e);
+  };
+  switch (pname) {
+    case GL_TEXTURE_MIN_FILTER:
+      return set(t.minFilter, {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
+                               GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR});
+    case GL_TEXTURE_MAG_FILTER: return set(t.magFilter, {GL_NEAREST, GL_LINEAR});
+    case GL_TEXTURE_WRAP_S: case GL_TEXTURE_WRAP_T: case GL_TEXTURE_WRAP_R:
+      return set(pname == GL_TEXTURE_WRAP_S ? t.wrapS : pname == GL_TEXTURE_WRAP_T ? t.wrapT : t.wrapR,
+                 {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT});
+    case GL_TEXTURE_BORDER_COLOR:
+      c.flushVertices();
+      c.changed(GL_TEXTURE_BIT);
+      std::copy(v, v + 4, t.borderColor);
+      return;
+    case GL_TEXTURE_PRIORITY: return setState(c, GL_TEXTURE_BIT, t.priority, std::clamp(v[0], 0.0f, 1.0f));
+    case GL_TEXTURE_MIN_LOD: return setState(c, GL_TEXTURE_BIT, t.minLod, v[0]);
+    case GL_TEXTURE_MAX_LOD: return setState(c, GL_TEXTURE_BIT, t.maxLod, v[0]);
+    case GL_TEXTURE_LOD_BIAS: return setState(c, GL_TEXTURE_BIT, t.lodBias, v[0]);
+    case GL_TEXTURE_BASE_LEVEL: case GL_TEXTURE_MAX_LEVEL: {
+      const GLint level = static_cast<GLint>(v[0]);
+      if (level < 0) return c.setError(GL_INVALID_VALUE);
+      return setState(c, GL_TEXTURE_BIT, pname == GL_TEXTURE_BASE_LEVEL ? t.baseLevel : t.maxLevel, level);
+    }
+    case GL_GENERATE_MIPMAP: return setState(c, GL_TEXTURE_BIT, t.generateMipmap, v[0] != 0.0f);
+    case GL_TEXTURE_COMPARE_MODE: return set(t.compareMode, {GL_NONE, GL_COMPARE_R_TO_TEXTURE});
+    case GL_TEXTURE_COMPARE_FUNC:
+      return set(t.compareFunc, {GL_LEQUAL, GL_GEQUAL, GL_LESS, GL_GREATER, GL_EQUAL, GL_NOTEQUAL, GL_ALWAYS, GL_NEVER});
+    case GL_DEPTH_TEXTURE_MODE: return set(t.depthMode, {GL_LUMINANCE, GL_INTENSITY, GL_ALPHA, GL_RED});
+  }
+  c.setError(GL_INVALID_ENUM);
+}
+
+void getTexParameter(ContextImpl& c, GLenum target, GLenum pname, float* out) {
+  const TextureObject* t = parameterTarget(c, target);
+  if (!t) return;
+  switch (pname) {
+    case GL_TEXTURE_MIN_FILTER: out[0] = float(t->minFilter); return;
+    case GL_TEXTURE_MAG_FILTER: out[0] = float(t->magFilter); return;
+    case GL_TEXTURE_WRAP_S: out[0] = float(t->wrapS); return;
+    case GL_TEXTURE_WRAP_T: out[0] = float(t->wrapT); return;
+    case GL_TEXTURE_WRAP_R: out[0] = float(t->wrapR); return;
+    case GL_TEXTURE_BORDER_COLOR: std::copy(t->borderColor, t->borderColor + 4, out); return;
+    case GL_TEXTURE_PRIORITY: out[0] = t->priority; return;
+    case GL_TEXTURE_RESIDENT: out[0] = 1; return;
+    case GL_TEXTURE_MIN_LOD: out[0] = t->minLod; return;
+    case GL_TEXTURE_MAX_LOD: out[0] = t->maxLod; return;
+    case GL_TEXTURE_LOD_BIAS: out[0] = t->lodBias; return;
+    case GL_TEXTURE_BASE_LEVEL: out[0] = float(t->baseLevel); return;
+    case GL_TEXTURE_MAX_LEVEL: out[0] = float(t->maxLevel); return;
+    case GL_GENERATE_MIPMAP: out[0] = t->generateMipmap ? 1.0f : 0.0f; return;
+    case GL_TEXTURE_COMPARE_MODE: out[0] = float(t->compareMode); return;
+    case GL_TEXTURE_COMPARE_FUNC: out[0] = float(t->compareFunc); return;
+    case GL_DEPTH_TEXTURE_MODE: out[0] = float(t->depthMode); return;
+  }
+  c.setError(GL_INVALID_ENUM);
+}
+
+void texEnv(ContextImpl& c, GLenum target, GLenum pname, const float* v) {
+  if (target == GL_TEXTURE_FILTER_CONTROL && pname == GL_TEXTURE_LOD_BIAS)
+    return setState(c, GL_TEXTURE_BIT, c.textures.unit.lodBias, v[0]);
+  if (target != GL_TEXTURE_ENV) return c.setError(GL_INVALID_ENUM);
+  TextureUnit& u = c.textures.unit;
+  switch (pname) {
+    case GL_TEXTURE_ENV_MODE: {
+      const GLenum mode = static_cast<GLenum>(static_cast<GLint>(v[0]));
+      if (!oneOf(mode, {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD, GL_COMBINE})) return c.setError(GL_INVALID_ENUM);
+      return setState(c, GL_TEXTURE_BIT, u.envMode, mode);
+    }
+    case GL_TEXTURE_ENV_COLOR:
+      c.flushVertices();
+      c.changed(GL_TEXTURE_BIT);
+      std::copy(v, v + 4, u.envColor);
+      return;
+  }
+  warnUnimplemented(("glTexEnv(" + enumName(pname) + ")").c_str());
+  c.setError(GL_INVALID_OPERATION);
+}
+
+void getTexEnv(ContextImpl& c, GLenum target, GLenum pname, float* out) {
+  if (target == GL_TEXTURE_FILTER_CONTROL && pname == GL_TEXTURE_LOD_BIAS) {
+    out[0] = c.textures.unit.lodBias;
+    return;
+  }
+  if (target != GL_TEXTURE_ENV) return c.setError(GL_INVALID_ENUM);
+  switch (pname) {
+    case GL_TEXTURE_ENV_MODE: out[0] = float(c.textures.unit.envMode); return;
+    case GL_TEXTURE_ENV_COLOR:
+      // Clamped unless fragment colours are not (a float buffer: _mesa_get_clamp_fragment_color).
+      for (int k = 0; k < 4; ++k) {
+        const float e = c.textures.unit.envColor[k];
+        out[k] = c.fb.storage == ColorStorage::Float ? e : mesa::saturate(e);
+      }
+      return;
+  }
+  c.setError(GL_INVALID_ENUM);
+}
+
+// FLOAT_TO_INT for the integer queries of colours: (GLint)(2147483647.0 * x), INT_MIN out of range (x86).
+GLint floatToInt(float x) {
+  const double d = 2147483647.0 * x;
+  return d >= -2147483648.0 && d < 2147483648.0 ? static_cast<GLint>(d) : INT32_MIN;
+}
+
+int paramCount(GLenum pname) {
+  return pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_ENV_COLOR ? 4 : 1;
+}
+
+// glTexImage2D's checks (teximage.c texture_error_check), then the image. `proxy`: only the checks.
+void texImage2D(ContextImpl& c, GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height, GLint border,
+                GLenum format, GLenum type, const void* pixels) {
+  c.flushVertices();
+  const bool proxy = target == GL_PROXY_TEXTURE_2D;
+  if (target != GL_TEXTURE_2D && !proxy) {
+    if (oneOf(target, {GL_TEXTURE_CUBE_MAP_POSITIVE_X, GL_TEXTURE_CUBE_MAP_NEGATIVE_X, GL_TEXTURE_CUBE_MAP_POSITIVE_Y,
+                       GL_TEXTURE_CUBE_MAP_NEGATIVE_Y, GL_TEXTURE_CUBE_MAP_POSITIVE_Z, GL_TEXTURE_CUBE_MAP_NEGATIVE_Z,
+                       GL_PROXY_TEXTURE_CUBE_MAP})) {
+      warnUnimplemented("cube map textures");
+      return c.setError(GL_INVALID_OPERATION);
+    }
+    return c.setError(GL_INVALID_ENUM);
+  }
+  if (!unitZero(c, "textures on units other than 0")) return;
+  bool eightBits = true;
+  const GLenum base = baseFormatOf(internal, eightBits);
+  if (level < 0 || level >= kMaxTextureLevels) return c.setError(GL_INVALID_VALUE);
+  if (!base) return c.setError(GL_INVALID_VALUE);
+  if (border < 0 || border > 1 || width < 2 * border || height < 2 * border) return c.setError(GL_INVALID_VALUE);
+  const int w = width - 2 * border, h = height - 2 * border;
+  if (w > (kMaxTextureSize >> level) || h > (kMaxTextureSize >> level)) {
+    if (proxy) return;  // the proxy's image is left empty
+    return c.setError(GL_INVALID_VALUE);
+  }
+  if (!formatComponents(format)) return c.setError(GL_INVALID_ENUM);
+  if (!validType(type)) return c.setError(GL_INVALID_ENUM);
+  if (proxy) {
+    warnUnimplemented("GL_PROXY_TEXTURE_2D");
+    return;
+  }
+  if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) {
+    warnUnimplemented(("glTexImage2D from " + enumName(type) + " data").c_str());
+    return c.setError(GL_INVALID_OPERATION);
+  }
+  if (!eightBits) warnUnimplemented("sized internal formats of other than 8 bits (stored with 8 bits per channel)");
+  c.changed(GL_TEXTURE_BIT);
+  TextureImage& img = c.textures.unit.bound2D->levels[level];
+  img.width = w;
+  img.height = h;
+  img.border = border;
+  img.internalFormat = internal;
+  img.baseFormat = base;
+  img.rgba.clear();
+  if (w == 0 || h == 0) return;
+  if (!pixels) {
+    img.rgba.assign(size_t(w) * size_t(h) * 4, 0);  // undefined contents: zeros
+    return;
+  }
+  // st strips the border (StripTextureBorder): the inner texels, as if skipped by the unpack state.
+  PixelStore ps = c.arrays.unpack;
+  if (border) {
+    if (ps.rowLength == 0) ps.rowLength = width;
+    ps.skipPixels += 1;
+    ps.skipRows += 1;
+  }
+  img.rgba = unpackImage(ps, w, h, format, type, pixels, base);
+}
+
+}  // namespace
+
+// --- Texture objects ---
+
+void Context::exec_GenTextures(GLsizei n, GLuint* names) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (n < 0) return c.setError(GL_INVALID_VALUE);
+  if (!names) return;
+  // _mesa_HashFindFreeKeyBlock: the first free names after the highest in use.
+  GLuint next = c.textures.objects.empty() ? 1 : c.textures.objects.rbegin()->first + 1;
+  for (GLsizei i = 0; i < n; ++i) {
+    auto t = std::make_shared<TextureObject>();
+    t->name = next;
+    c.textures.objects[next] = t;
+    names[i] = next++;
+  }
+}
+
+void Context::exec_DeleteTextures(GLsizei n, const GLuint* names) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (n < 0) return c.setError(GL_INVALID_VALUE);
+  if (!names) return;
+  c.flushVertices();
+  for (GLsizei i = 0; i < n; ++i) {
+    const auto it = c.textures.objects.find(names[i]);
+    if (names[i] == 0 || it == c.textures.objects.end()) continue;
+    // A bound texture goes back to the default object of its target.
+    TextureUnit& u = c.textures.unit;
+    if (u.bound1D == it->second) u.bound1D = c.textures.default1D;
+    if (u.bound2D == it->second) u.bound2D = c.textures.default2D;
+    if (u.bound3D == it->second) u.bound3D = c.textures.default3D;
+    if (u.boundCube == it->second) u.boundCube = c.textures.defaultCube;
+    c.textures.objects.erase(it);
+  }
+}
+
+void Context::exec_BindTexture(GLenum target, GLuint name) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  std::shared_ptr<TextureObject>* slot = boundSlot(c, target);
+  if (!slot) return c.setError(GL_INVALID_ENUM);
+  if (!unitZero(c, "textures on units other than 0")) return;
+  std::shared_ptr<TextureObject> t;
+  if (name == 0) {
+    t = target == GL_TEXTURE_1D ? c.textures.default1D
+        : target == GL_TEXTURE_2D ? c.textures.default2D
+        : target == GL_TEXTURE_3D ? c.textures.default3D
+                                  : c.textures.defaultCube;
+  } else {
+    std::shared_ptr<TextureObject>& named = c.textures.objects[name];
+    if (!named) {
+      named = std::make_shared<TextureObject>();
+      named->name = name;
+    }
+    if (named->target && named->target != target) return c.setError(GL_INVALID_OPERATION);
+    named->target = target;
+    t = named;
+  }
+  if (*slot == t) return;
+  c.flushVertices();
+  c.changed(GL_TEXTURE_BIT);
+  *slot = t;
+}
+
+GLboolean Context::exec_IsTexture(GLuint name) {
+  ContextImpl& c = *impl_;
+  if (c.insideBeginEnd) {
+    c.setError(GL_INVALID_OPERATION);
+    return GL_FALSE;
+  }
+  const auto it = c.textures.objects.find(name);
+  return name != 0 && it != c.textures.objects.end() && it->second->target != 0 ? GL_TRUE : GL_FALSE;
+}
+
+void Context::exec_PrioritizeTextures(GLsizei n, const GLuint* names, const GLclampf* priorities) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (n < 0) return c.setError(GL_INVALID_VALUE);
+  if (!names || !priorities) return;
+  c.flushVertices();
+  for (GLsizei i = 0; i < n; ++i) {
+    const auto it = c.textures.objects.find(names[i]);
+    if (names[i] != 0 && it != c.textures.objects.end()) it->second->priority = std::clamp(priorities[i], 0.0f, 1.0f);
+  }
+}
+
+GLboolean Context::exec_AreTexturesResident(GLsizei n, const GLuint* names, GLboolean* residences) {
+  ContextImpl& c = *impl_;
+  if (c.insideBeginEnd || n < 0) {
+    c.setError(c.insideBeginEnd ? GL_INVALID_OPERATION : GL_INVALID_VALUE);
+    return GL_FALSE;
+  }
+  if (!names) return GL_FALSE;
+  for (GLsizei i = 0; i < n; ++i) {
+    const auto it = c.textures.objects.find(names[i]);
+    if (names[i] == 0 || it == c.textures.objects.end()) {
+      c.setError(GL_INVALID_VALUE);
+      return GL_FALSE;
+    }
+  }
+  (void)residences;  // all resident: Mesa leaves the array untouched and returns GL_TRUE
+  return GL_TRUE;
+}
+
+void Context::exec_ActiveTexture(GLenum unit) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (unit < GL_TEXTURE0 || unit >= GL_TEXTURE0 + 8) return c.setError(GL_INVALID_ENUM);
+  setState(c, GL_TEXTURE_BIT, c.textures.activeUnit, unit);
+}
+
+void Context::exec_ClientActiveTexture(GLenum unit) {
+  ContextImpl& c = *impl_;
+  if (unit < GL_TEXTURE0 || unit >= GL_TEXTURE0 + 8) return c.setError(GL_INVALID_ENUM);
+  if (unit != GL_TEXTURE0) warnUnimplemented("texture coordinate arrays of units other than 0 (glClientActiveTexture)");
+  c.textures.clientActiveUnit = unit;
+}
+
+// --- Images ---
+
+void Context::exec_TexImage2D(GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height, GLint border,
+                              GLenum format, GLenum type, const GLvoid* pixels) {
+  ContextImpl& c = *impl_;
+  if (listRecording(c)) {
+    // save_TexImage2D: the image is unpacked into the list now and replayed with default unpacking.
+    if (listInsideBeginEnd(c)) return listCompileError(c, GL_INVALID_OPERATION);
+    std::vector<float> copy;
+    const int n = formatComponents(format);
+    const bool simple = n && (type == GL_UNSIGNED_BYTE || type == GL_FLOAT) && pixels && width > 0 && height > 0 &&
+                        width <= kMaxTextureSize + 2 && height <= kMaxTextureSize + 2;
+    if (simple) {
+      const PixelStore& ps = c.arrays.unpack;
+      const int bytes = type == GL_FLOAT ? 4 : 1;
+      const int64_t rowPixels = ps.rowLength > 0 ? ps.rowLength : width;
+      int64_t rowStride = rowPixels * n * bytes;
+      if (bytes < ps.alignment) rowStride = (rowStride + ps.alignment - 1) / ps.alignment * ps.alignment;
+      const uint8_t* src = static_cast<const uint8_t*>(pixels) + int64_t(ps.skipRows) * rowStride +
+                           int64_t(ps.skipPixels) * n * bytes;
+      copy.resize(size_t(width) * size_t(height) * size_t(n));
+      for (int y = 0; y < height; ++y)
+        for (int x = 0; x < width * n; ++x) {
+          const uint8_t* p = src + y * rowStride + int64_t(x) * bytes;
+          if (type == GL_FLOAT) {
+            uint8_t b[4];
+            std::memcpy(b, p, 4);
+            if (ps.swapBytes) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
+            std::memcpy(&copy[size_t(y) * width * n + x], b, 4);
+          } else {
+            copy[size_t(y) * width * n + x] = *p;  // exact; replayed as bytes again
+          }
+        }
+    }
+    listRecord(c, [=, copy = std::move(copy)](Context& x) {
+      ContextImpl& xc = x.impl();
+      const PixelStore saved = xc.arrays.unpack;
+      xc.arrays.unpack = PixelStore{};
+      xc.arrays.unpack.alignment = 1;
+      if (simple && type == GL_UNSIGNED_BYTE) {
+        std::vector<uint8_t> bytes(copy.begin(), copy.end());
+        x.exec_TexImage2D(target, level, internal, width, height, border, format, type, bytes.data());
+      } else {
+        x.exec_TexImage2D(target, level, internal, width, height, border, format, type, simple ? copy.data() : nullptr);
+      }
+      xc.arrays.unpack = saved;
+    });
+    if (!listExecuteToo(c)) return;
+  }
+  GLFF_OUTSIDE_BEGIN_END(c);
+  texImage2D(c, target, level, internal, width, height, border, format, type, pixels);
+}
+
+void Context::exec_TexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height,
+                                 GLenum format, GLenum type, const GLvoid* pixels) {
+  ContextImpl& c = *impl_;
+  if (listRecording(c)) {
+    warnUnimplemented("glTexSubImage2D in a display list (ignored there)");
+    if (!listExecuteToo(c)) return;
+  }
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.flushVertices();
+  if (target != GL_TEXTURE_2D) return c.setError(GL_INVALID_ENUM);
+  if (!unitZero(c, "textures on units other than 0")) return;
+  if (level < 0 || level >= kMaxTextureLevels) return c.setError(GL_INVALID_VALUE);
+  TextureImage& img = c.textures.unit.bound2D->levels[level];
+  if (!img.baseFormat) return c.setError(GL_INVALID_OPERATION);  // no image to update
+  if (!formatComponents(format) || !validType(type)) return c.setError(GL_INVALID_ENUM);
+  // The border counts in the offsets (texsubimage_error_check against -border and width + border).
+  const int64_t x0 = int64_t(x) + img.border, y0 = int64_t(y) + img.border;
+  if (width < 0 || height < 0 || x < -img.border || y < -img.border || x0 + width > img.width + 2 * img.border ||
+      y0 + height > img.height + 2 * img.border)
+    return c.setError(GL_INVALID_VALUE);
+  if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) {
+    warnUnimplemented(("glTexSubImage2D from " + enumName(type) + " data").c_str());
+    return c.setError(GL_INVALID_OPERATION);
+  }
+  if (width == 0 || height == 0 || !pixels) return;
+  c.changed(GL_TEXTURE_BIT);
+  const std::vector<uint8_t> sub = unpackImage(c.arrays.unpack, width, height, format, type, pixels, img.baseFormat);
+  for (int j = 0; j < height; ++j)
+    for (int i = 0; i < width; ++i) {
+      // Texels of the stripped border are not stored.
+      const int64_t tx = x0 + i - img.border, ty = y0 + j - img.border;
+      if (tx < 0 || ty < 0 || tx >= img.width || ty >= img.height) continue;
+      std::copy_n(&sub[(size_t(j) * width + i) * 4], 4, &img.rgba[(size_t(ty) * img.width + tx) * 4]);
+    }
+}
+
+// --- Parameters and environment ---
+
+void Context::exec_TexParameterf(GLenum target, GLenum pname, GLfloat param) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (paramCount(pname) != 1) return c.setError(GL_INVALID_ENUM);
+  if (TextureObject* t = parameterTarget(c, target)) texParameter(c, *t, pname, &param);
+}
+void Context::exec_TexParameteri(GLenum target, GLenum pname, GLint param) {
+  const float v = static_cast<float>(param);
+  TexParameterf(target, pname, v);
+}
+void Context::exec_TexParameterfv(GLenum target, GLenum pname, const GLfloat* params) {
+  ContextImpl& c = *impl_;
+  if (!params) return;
+  float v[4] = {params[0], 0, 0, 0};
+  if (paramCount(pname) == 4) std::copy(params, params + 4, v);
+  if (!listCompileState(c, [=](Context& x) { x.TexParameterfv(target, pname, v); })) return;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (TextureObject* t = parameterTarget(c, target)) texParameter(c, *t, pname, v);
+}
+void Context::exec_TexParameteriv(GLenum target, GLenum pname, const GLint* params) {
+  if (!params) return;
+  float v[4] = {static_cast<float>(params[0]), 0, 0, 0};
+  // An integer border colour maps the GLint range to [-1, 1] (INT_TO_FLOAT).
+  if (pname == GL_TEXTURE_BORDER_COLOR)
+    for (int k = 0; k < 4; ++k) v[k] = mesa::intToFloat(params[k]);
+  TexParameterfv(target, pname, v);
+}
+void Context::exec_GetTexParameterfv(GLenum target, GLenum pname, GLfloat* params) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  float v[4] = {};
+  getTexParameter(c, target, pname, v);
+  if (params) std::copy(v, v + paramCount(pname), params);
+}
+void Context::exec_GetTexParameteriv(GLenum target, GLenum pname, GLint* params) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  float v[4] = {};
+  getTexParameter(c, target, pname, v);
+  if (!params) return;
+  for (int k = 0; k < paramCount(pname); ++k)
+    params[k] = pname == GL_TEXTURE_BORDER_COLOR ? floatToInt(v[k]) : static_cast<GLint>(v[k]);
+}
+
+void Context::exec_GetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* params) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (target != GL_TEXTURE_2D && target != GL_PROXY_TEXTURE_2D && target != GL_TEXTURE_1D && target != GL_TEXTURE_3D)
+    return c.setError(GL_INVALID_ENUM);
+  if (level < 0 || level >= kMaxTextureLevels) return c.setError(GL_INVALID_VALUE);
+  std::shared_ptr<TextureObject>* slot = boundSlot(c, target == GL_PROXY_TEXTURE_2D ? GL_TEXTURE_2D : target);
+  const TextureImage& img = target == GL_PROXY_TEXTURE_2D ? TextureImage{} : (*slot)->levels[level];
+  const bool has = img.baseFormat != 0;
+  auto bits = [&](bool present) { return has && present ? 8 : 0; };
+  const GLenum b = img.baseFormat;
+  GLint v = 0;
+  switch (pname) {
+    case GL_TEXTURE_WIDTH: v = has ? img.width + 2 * img.border : 0; break;
+    case GL_TEXTURE_HEIGHT: v = has ? img.height + 2 * img.border : 0; break;
+    case GL_TEXTURE_DEPTH: v = has ? 1 : 0; break;
+    case GL_TEXTURE_BORDER: v = img.border; break;
+    case GL_TEXTURE_INTERNAL_FORMAT: v = has ? img.internalFormat : 1; break;
+    case GL_TEXTURE_RED_SIZE: case GL_TEXTURE_GREEN_SIZE: case GL_TEXTURE_BLUE_SIZE:
+      v = bits(b == GL_RGB || b == GL_RGBA);
+      break;
+    case GL_TEXTURE_ALPHA_SIZE: v = bits(b == GL_RGBA || b == GL_ALPHA || b == GL_LUMINANCE_ALPHA); break;
+    case GL_TEXTURE_LUMINANCE_SIZE: v = bits(b == GL_LUMINANCE || b == GL_LUMINANCE_ALPHA); break;
+    case GL_TEXTURE_INTENSITY_SIZE: v = bits(b == GL_INTENSITY); break;
+    case GL_TEXTURE_DEPTH_SIZE: v = 0; break;
+    case GL_TEXTURE_COMPRESSED: v = 0; break;
+    default: return c.setError(GL_INVALID_ENUM);
+  }
+  if (params) params[0] = v;
+}
+void Context::exec_GetTexLevelParameterfv(GLenum target, GLint level, GLenum pname, GLfloat* params) {
+  GLint v = 0;
+  GetTexLevelParameteriv(target, level, pname, &v);
+  if (params) params[0] = static_cast<float>(v);
+}
+
+void Context::exec_TexEnvf(GLenum target, GLenum pname, GLfloat param) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (pname == GL_TEXTURE_ENV_COLOR) return c.setError(GL_INVALID_ENUM);
+  texEnv(c, target, pname, &param);
+}
+void Context::exec_TexEnvi(GLenum target, GLenum pname, GLint param) { TexEnvf(target, pname, static_cast<float>(param)); }
+void Context::exec_TexEnvfv(GLenum target, GLenum pname, const GLfloat* params) {
+  ContextImpl& c = *impl_;
+  if (!params) return;
+  float v[4] = {params[0], 0, 0, 0};
+  if (paramCount(pname) == 4) std::copy(params, params + 4, v);
+  if (!listCompileState(c, [=](Context& x) { x.TexEnvfv(target, pname, v); })) return;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  texEnv(c, target, pname, v);
+}
+void Context::exec_TexEnviv(GLenum target, GLenum pname, const GLint* params) {
+  if (!params) return;
+  float v[4] = {static_cast<float>(params[0]), 0, 0, 0};
+  if (pname == GL_TEXTURE_ENV_COLOR)
+    for (int k = 0; k < 4; ++k) v[k] = mesa::intToFloat(params[k]);
+  TexEnvfv(target, pname, v);
+}
+void Context::exec_GetTexEnvfv(GLenum target, GLenum pname, GLfloat* params) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  float v[4] = {};
+  getTexEnv(c, target, pname, v);
+  if (params) std::copy(v, v + paramCount(pname), params);
+}
+void Context::exec_GetTexEnviv(GLenum target, GLenum pname, GLint* params) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  float v[4] = {};
+  getTexEnv(c, target, pname, v);
+  if (!params) return;
+  for (int k = 0; k < paramCount(pname); ++k)
+    params[k] = pname == GL_TEXTURE_ENV_COLOR ? floatToInt(v[k]) : static_cast<GLint>(v[k]);
+}
+
+}  // namespace glff
