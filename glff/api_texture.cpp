@@ -314,10 +314,7 @@ void texImage2D(ContextImpl& c, GLenum target, GLint level, GLint internal, GLsi
   img.baseFormat = base;
   img.rgba.clear();
   if (w == 0 || h == 0) return;
-  if (!pixels) {
-    img.rgba.assign(size_t(w) * size_t(h) * 4, 0);  // undefined contents: zeros
-    return;
-  }
+  if (!pixels) return;  // undefined contents, sampled as zeros (TextureImage::rgba)
   // st strips the border (StripTextureBorder): the inner texels, as if skipped by the unpack state.
   PixelStore ps = c.arrays.unpack;
   if (border) {
@@ -527,6 +524,7 @@ void Context::exec_TexSubImage2D(GLenum target, GLint level, GLint x, GLint y, G
   }
   if (width == 0 || height == 0 || !pixels) return;
   c.changed(GL_TEXTURE_BIT);
+  if (img.rgba.empty()) img.rgba.assign(size_t(img.width) * size_t(img.height) * 4, 0);
   const std::vector<uint8_t> sub = unpackImage(c.arrays.unpack, width, height, format, type, pixels, img.baseFormat);
   for (int j = 0; j < height; ++j)
     for (int i = 0; i < width; ++i) {

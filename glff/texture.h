@@ -23,7 +23,10 @@ struct TextureImage {
   int border = 0;             // what glTexImage was given, for glGetTexLevelParameter
   GLint internalFormat = 1;   // as given (GL 1.5 table 6.17's initial value is 1)
   GLenum baseFormat = 0;      // GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA, GL_INTENSITY
-  std::vector<uint8_t> rgba;  // width x height texels, rows bottom up, RGBA as the sampler sees them
+  // width x height texels, rows bottom up, RGBA as the sampler sees them; empty for an image
+  // specified without data (its contents are undefined: glff samples zeros, and allocates nothing
+  // until glTexSubImage2D writes into it).
+  std::vector<uint8_t> rgba;
   bool defined() const { return width > 0 && height > 0; }
 };
 

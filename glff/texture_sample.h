@@ -14,6 +14,8 @@ namespace glff {
 namespace texsample {
 
 inline const uint8_t* texel(const TextureImage& img, int i, int j) {
+  static constexpr uint8_t kZero[4] = {0, 0, 0, 0};
+  if (img.rgba.empty()) return kZero;  // specified without data
   // Indices come from the wrap rules inside [0, n); the clamp only keeps NaN and infinite
   // coordinates (INT_MIN indices) inside the image.
   i = std::clamp(i, 0, img.width - 1);

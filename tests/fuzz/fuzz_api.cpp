@@ -375,14 +375,14 @@ class Fuzzer {
     const uint8_t* lo = arrayBuf_.data();
     const uint8_t* hi = lo + kArrayBytes;
     for (int k : {glff::kVertexArray, glff::kNormalArray, glff::kColorArray, glff::kSecondaryColorArray,
-                  glff::kEdgeFlagArray, glff::kFogCoordArray}) {
+                  glff::kEdgeFlagArray, glff::kFogCoordArray, glff::kTexCoordArray}) {
       const glff::ClientArray& a = A[k];
       if (!a.enabled) continue;
       // glff reads nothing from any array when one of them is null or has a negative stride.
       if (!a.pointer || a.stride < 0) return Extent{-1, false};
     }
     for (int k : {glff::kVertexArray, glff::kNormalArray, glff::kColorArray, glff::kSecondaryColorArray,
-                  glff::kEdgeFlagArray, glff::kFogCoordArray}) {
+                  glff::kEdgeFlagArray, glff::kFogCoordArray, glff::kTexCoordArray}) {
       const glff::ClientArray& a = A[k];
       if (!a.enabled) continue;
       const auto p = reinterpret_cast<uintptr_t>(a.pointer);
