@@ -30,6 +30,11 @@ target_link_libraries(arrays_osmesa_check PRIVATE glff PkgConfig::OSMESA glff_op
 add_test(NAME arrays_vs_osmesa COMMAND arrays_osmesa_check ${GLFF_CHECK_SAMPLE})
 
 # Mesa's vbo module (immediate mode, colour material, list materials, glPopAttrib, back products).
+# Texturing against Mesa: objects, errors, queries, random textured draws, arrays, lists.
+add_executable(texture_osmesa_check texture_osmesa_check.cpp)
+target_link_libraries(texture_osmesa_check PRIVATE glff PkgConfig::OSMESA glff_options)
+add_test(NAME texture_vs_osmesa COMMAND texture_osmesa_check ${GLFF_CHECK_SAMPLE})
+
 add_executable(vbo_osmesa_check vbo_osmesa_check.cpp)
 target_link_libraries(vbo_osmesa_check PRIVATE glff PkgConfig::OSMESA glff_options)
 add_test(NAME vbo_vs_osmesa COMMAND vbo_osmesa_check ${GLFF_CHECK_SAMPLE})

@@ -187,6 +187,17 @@ struct Runner {
   }
 };
 
+// A 4x4 RGBA texture of texel bytes (mul * i + add) mod 256, with `filter` both ways, enabled.
+template <class GL>
+void testTexture(GL& gl, int mul, int add, GLenum filter) {
+  GLubyte tex[4 * 4 * 4];
+  for (int i = 0; i < 64; ++i) tex[i] = static_cast<GLubyte>(mul * i + add);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, filter);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, filter);
+  gl.Enable(GL_TEXTURE_2D);
+}
+
 template <class GL>
 void ortho(GL& gl, double w, double h) {
   gl.MatrixMode(GL_PROJECTION);

@@ -166,12 +166,7 @@ void wrapCase(GL& gl, Rec<GL>& r, GLenum mode, int vertices, int extraFloats, in
   gl.ShadeModel(GL_SMOOTH);
   if (textured) {
     // glTexCoord2f joins the format: two more floats a vertex, so the buffer wraps elsewhere.
-    GLubyte tex[4 * 4 * 4];
-    for (int i = 0; i < 64; ++i) tex[i] = static_cast<GLubyte>(37 * i + 11);
-    gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 4, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, tex);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    gl.Enable(GL_TEXTURE_2D);
+    testTexture(gl, 37, 11, GL_LINEAR);
   }
   gl.Enable(GL_DEPTH_TEST);
   gl.DepthFunc(GL_LEQUAL);

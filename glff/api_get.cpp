@@ -92,7 +92,7 @@ bool arrayQuery(const ContextImpl& c, GLenum pname, Value& out) {
     case GL_FOG_COORD_ARRAY_BUFFER_BINDING:
       out.set(Kind::Int, {0});
       return true;
-    case GL_CLIENT_ACTIVE_TEXTURE: out.set(Kind::Int, {double(GL_TEXTURE0)}); return true;
+    case GL_CLIENT_ACTIVE_TEXTURE: out.set(Kind::Int, {double(c.textures.clientActiveUnit)}); return true;
     case GL_CLIENT_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {double(c.arrays.stack.size())}); return true;
     case GL_MAX_CLIENT_ATTRIB_STACK_DEPTH: out.set(Kind::Int, {kClientAttribStackDepth}); return true;
     case GL_MAX_ELEMENTS_VERTICES: case GL_MAX_ELEMENTS_INDICES: out.set(Kind::Int, {3000}); return true;
@@ -167,6 +167,21 @@ bool query(ContextImpl& c, GLenum pname, Value& out) {
       return true;
     }
     case GL_EDGE_FLAG: out.set(Kind::Bool, {double(c.current.edgeFlag)}); return true;
+    case GL_CURRENT_TEXTURE_COORDS: {  // TYPE_FLOAT_4: rounded, not scaled, as integers
+      const Vec4& v = c.current.texCoord;
+      out.set(Kind::Float, {v[0], v[1], v[2], v[3]});
+      return true;
+    }
+    case GL_TEXTURE_BINDING_1D: out.set(Kind::Int, {double(c.textures.unit.bound1D->name)}); return true;
+    case GL_TEXTURE_BINDING_2D: out.set(Kind::Int, {double(c.textures.unit.bound2D->name)}); return true;
+    case GL_TEXTURE_BINDING_3D: out.set(Kind::Int, {double(c.textures.unit.bound3D->name)}); return true;
+    case GL_TEXTURE_BINDING_CUBE_MAP: out.set(Kind::Int, {double(c.textures.unit.boundCube->name)}); return true;
+    case GL_ACTIVE_TEXTURE: out.set(Kind::Int, {double(c.textures.activeUnit)}); return true;
+    // llvmpipe's limits (lp_limits.h: 15 2D and cube levels, 12 3D levels; 8 fixed-function units).
+    case GL_MAX_TEXTURE_SIZE: out.set(Kind::Int, {double(kMaxTextureSize)}); return true;
+    case GL_MAX_CUBE_MAP_TEXTURE_SIZE: out.set(Kind::Int, {double(kMaxTextureSize)}); return true;
+    case GL_MAX_3D_TEXTURE_SIZE: out.set(Kind::Int, {2048}); return true;
+    case GL_MAX_TEXTURE_UNITS: out.set(Kind::Int, {8}); return true;
     case GL_LIGHT_MODEL_AMBIENT: {
       const Vec4& v = L.model.ambient;
       out.set(Kind::FloatN, {v[0], v[1], v[2], v[3]});
@@ -395,7 +410,7 @@ bool knownUntracked(GLenum pname) {
       GL_PIXEL_MAP_R_TO_R_SIZE, GL_PIXEL_MAP_G_TO_G_SIZE, GL_PIXEL_MAP_B_TO_B_SIZE, GL_PIXEL_MAP_A_TO_A_SIZE,
       GL_MAP_COLOR, GL_MAP_STENCIL, GL_INDEX_SHIFT, GL_INDEX_OFFSET, GL_RED_SCALE, GL_RED_BIAS, GL_ZOOM_X,
       GL_ZOOM_Y, GL_GREEN_SCALE, GL_GREEN_BIAS, GL_BLUE_SCALE, GL_BLUE_BIAS, GL_ALPHA_SCALE, GL_ALPHA_BIAS,
-      GL_DEPTH_SCALE, GL_DEPTH_BIAS, GL_MAX_EVAL_ORDER, GL_MAX_CLIP_PLANES, GL_MAX_TEXTURE_SIZE,
+      GL_DEPTH_SCALE, GL_DEPTH_BIAS, GL_MAX_EVAL_ORDER, GL_MAX_CLIP_PLANES, 
       GL_MAX_PIXEL_MAP_TABLE, GL_MAX_ATTRIB_STACK_DEPTH, GL_MAX_NAME_STACK_DEPTH, GL_INDEX_BITS,
       GL_ACCUM_RED_BITS, GL_ACCUM_GREEN_BITS, GL_ACCUM_BLUE_BITS, GL_ACCUM_ALPHA_BITS, GL_NAME_STACK_DEPTH,
       GL_MAP1_COLOR_4, GL_MAP1_INDEX, GL_MAP1_NORMAL, GL_MAP1_TEXTURE_COORD_1, GL_MAP1_TEXTURE_COORD_2,
@@ -403,12 +418,12 @@ bool knownUntracked(GLenum pname) {
       GL_MAP2_NORMAL, GL_MAP2_TEXTURE_COORD_1, GL_MAP2_TEXTURE_COORD_2, GL_MAP2_TEXTURE_COORD_3,
       GL_MAP2_TEXTURE_COORD_4, GL_MAP2_VERTEX_4, GL_MAP1_GRID_DOMAIN, GL_MAP1_GRID_SEGMENTS,
       GL_MAP2_GRID_DOMAIN, GL_MAP2_GRID_SEGMENTS, GL_FEEDBACK_BUFFER_SIZE, GL_FEEDBACK_BUFFER_TYPE,
-      GL_SELECTION_BUFFER_SIZE, GL_BLEND_COLOR, GL_BLEND_EQUATION, GL_TEXTURE_BINDING_1D,
-      GL_TEXTURE_BINDING_2D, GL_TEXTURE_BINDING_3D, GL_MAX_3D_TEXTURE_SIZE, GL_SAMPLE_BUFFERS, GL_SAMPLES,
+      GL_SELECTION_BUFFER_SIZE, GL_BLEND_COLOR, GL_BLEND_EQUATION, 
+         GL_SAMPLE_BUFFERS, GL_SAMPLES,
       GL_SAMPLE_COVERAGE_VALUE, GL_SAMPLE_COVERAGE_INVERT, GL_BLEND_DST_RGB, GL_BLEND_SRC_RGB,
       GL_BLEND_DST_ALPHA, GL_BLEND_SRC_ALPHA, GL_POINT_SIZE_MIN, GL_POINT_SIZE_MAX,
-      GL_POINT_FADE_THRESHOLD_SIZE, GL_POINT_DISTANCE_ATTENUATION, GL_ACTIVE_TEXTURE, GL_MAX_TEXTURE_UNITS,
-      GL_MAX_TEXTURE_LOD_BIAS, GL_TEXTURE_BINDING_CUBE_MAP, GL_MAX_CUBE_MAP_TEXTURE_SIZE,
+      GL_POINT_FADE_THRESHOLD_SIZE, GL_POINT_DISTANCE_ATTENUATION,  
+      GL_MAX_TEXTURE_LOD_BIAS,  
       GL_NUM_COMPRESSED_TEXTURE_FORMATS, GL_COMPRESSED_TEXTURE_FORMATS,
   };
   return std::find(std::begin(known), std::end(known), pname) != std::end(known);

@@ -174,7 +174,8 @@ void texParameter(ContextImpl& c, TextureObject& t, GLenum pname, const float* v
     case GL_TEXTURE_BORDER_COLOR:
       c.flushVertices();
       c.changed(GL_TEXTURE_BIT);
-      std::copy(v, v + 4, t.borderColor);
+      // Every query and the sampler see it clamped to [0, 1] (float buffers too: measured).
+      for (int k = 0; k < 4; ++k) t.borderColor[k] = mesa::saturate(v[k]);
       return;
     case GL_TEXTURE_PRIORITY: return setState(c, GL_TEXTURE_BIT, t.priority, std::clamp(v[0], 0.0f, 1.0f));
     case GL_TEXTURE_MIN_LOD: return setState(c, GL_TEXTURE_BIT, t.minLod, v[0]);
@@ -233,7 +234,8 @@ void texEnv(ContextImpl& c, GLenum target, GLenum pname, const float* v) {
     case GL_TEXTURE_ENV_COLOR:
       c.flushVertices();
       c.changed(GL_TEXTURE_BIT);
-      std::copy(v, v + 4, u.envColor);
+      // Queries and the fragment program see it clamped, with float buffers too (measured).
+      for (int k = 0; k < 4; ++k) u.envColor[k] = mesa::saturate(v[k]);
       return;
   }
   warnUnimplemented(("glTexEnv(" + enumName(pname) + ")").c_str());
@@ -248,13 +250,7 @@ void getTexEnv(ContextImpl& c, GLenum target, GLenum pname, float* out) {
   if (target != GL_TEXTURE_ENV) return c.setError(GL_INVALID_ENUM);
   switch (pname) {
     case GL_TEXTURE_ENV_MODE: out[0] = float(c.textures.unit.envMode); return;
-    case GL_TEXTURE_ENV_COLOR:
-      // Clamped unless fragment colours are not (a float buffer: _mesa_get_clamp_fragment_color).
-      for (int k = 0; k < 4; ++k) {
-        const float e = c.textures.unit.envColor[k];
-        out[k] = c.fb.storage == ColorStorage::Float ? e : mesa::saturate(e);
-      }
-      return;
+    case GL_TEXTURE_ENV_COLOR: std::copy(c.textures.unit.envColor, c.textures.unit.envColor + 4, out); return;
   }
   c.setError(GL_INVALID_ENUM);
 }
@@ -578,7 +574,9 @@ void Context::exec_GetTexParameteriv(GLenum target, GLenum pname, GLint* params)
   getTexParameter(c, target, pname, v);
   if (!params) return;
   for (int k = 0; k < paramCount(pname); ++k)
-    params[k] = pname == GL_TEXTURE_BORDER_COLOR ? floatToInt(v[k]) : static_cast<GLint>(v[k]);
+    params[k] = pname == GL_TEXTURE_BORDER_COLOR ? floatToInt(mesa::saturate(v[k]))  // clamped (texparam.c)
+                : pname == GL_TEXTURE_PRIORITY    ? floatToInt(v[k])
+                                                  : static_cast<GLint>(v[k]);
 }
 
 void Context::exec_GetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* params) {

@@ -48,7 +48,7 @@ struct TextureObject {
 struct TextureUnit {
   std::shared_ptr<TextureObject> bound1D, bound2D, bound3D, boundCube;
   GLenum envMode = GL_MODULATE;
-  float envColor[4] = {0, 0, 0, 0};  // as given (EnvColorUnclamped); clamped where the buffer clamps
+  float envColor[4] = {0, 0, 0, 0};  // clamped to [0, 1] when set
   float lodBias = 0.0f;  // GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS
 };
 

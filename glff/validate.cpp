@@ -101,7 +101,7 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
   td.envMode = ctx.textures.unit.envMode;
   // The environment colour reaches the fragment program clamped to [0, 1], with a float buffer too
   // (measured: conformance/scenes/texture/env-blend-rgb-linear-float-out-of-range-color.scene).
-  for (int k = 0; k < 4; ++k) td.envColor[k] = mesa::saturate(ctx.textures.unit.envColor[k]);
+  std::copy(ctx.textures.unit.envColor, ctx.textures.unit.envColor + 4, td.envColor);
   Matrix& tm = ctx.texture.top();
   tm.analyse();
   out.texMatrix = tm.type != MatrixType::Identity;
@@ -124,7 +124,7 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
   // The border colour as the sampler sees it: clamped, then swizzled like a texel of the base
   // format (RGB: R, G, B, 1; L: R, R, R, 1; A: 0, 0, 0, A; I: R, R, R, R; LA: R, R, R, A).
   float b[4];
-  for (int k = 0; k < 4; ++k) b[k] = mesa::saturate(t.borderColor[k]);
+  std::copy(t.borderColor, t.borderColor + 4, b);  // clamped when set
   switch (td.image->baseFormat) {
     case GL_RGB: b[3] = 1; break;
     case GL_LUMINANCE: b[1] = b[2] = b[0], b[3] = 1; break;
