@@ -33,7 +33,7 @@ struct Call {
 
 class Generator {
  public:
-  explicit Generator(uint32_t seed) : rng_(seed) {}
+  explicit Generator(uint32_t seed) : rng_(seed), texRng_(seed ^ 0x7e57u) {}
 
   Call next() {
     for (;;) {
@@ -63,6 +63,9 @@ class Generator {
   bool calledInList_ = false;  // the list being compiled calls another
 
   Call any() {
+    // Texture calls come from a stream of their own, so that a seed's other calls stay the ones it
+    // always had (the named seeds reproduce old bugs) with the texture calls inserted among them.
+    if (texPick(6) == 0) return texture();
     switch (pick(38)) {
       case 37: return edge();
       // Display lists: names 0 (invalid) to 3, both modes and a bad one; nesting, deletion.
@@ -239,6 +242,58 @@ class Generator {
     }
   }
 
+  // Texturing: small images, filters, wraps, environments, the enable, texture coordinates, bindings
+  // and the texture matrix.
+  Call texture() {
+    switch (texPick(8)) {
+      case 0: {
+        static const GLint internals[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_INTENSITY, GL_LUMINANCE_ALPHA, 3, 5};
+        static const GLenum formats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_BGRA, GL_LUMINANCE_ALPHA};
+        const GLint internal = internals[texPick(8)];
+        const GLenum format = formats[texPick(5)];
+        const GLsizei w = static_cast<GLsizei>(1 + texPick(6)), h = static_cast<GLsizei>(1 + texPick(6));
+        std::vector<GLubyte> data(static_cast<size_t>(w) * h * 4);
+        for (GLubyte& b : data) b = static_cast<GLubyte>(texRng_());
+        return CALL("TexImage2D " + std::to_string(internal) + " " + std::to_string(w) + "x" + std::to_string(h),
+                    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+                    gl.TexImage2D(GL_TEXTURE_2D, 0, internal, w, h, 0, format, GL_UNSIGNED_BYTE, data.data()));
+      }
+      case 1: {
+        const GLint f = texPick(2) ? GL_LINEAR : GL_NEAREST;
+        // One filter both ways: two filters on lines and points (sampled with the magnification
+        // filter) and with GL_CLAMP are known differences; texture_osmesa_check covers triangles.
+        const GLint g = f;
+        const GLint ws = std::array<GLint, 3>{GL_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP}[texPick(3)];
+        return CALL("TexParameter " + std::to_string(f) + " " + std::to_string(g) + " " + std::to_string(ws),
+                    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, f);
+                    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, g);
+                    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, ws));
+      }
+      case 2: {
+        const GLint m = std::array<GLint, 6>{GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD, GL_LINE}[texPick(6)];
+        return CALL("TexEnv " + std::to_string(m), gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, m));
+      }
+      case 3: return CALL("Enable TEXTURE_2D", gl.Enable(GL_TEXTURE_2D));
+      case 4: return CALL("Disable TEXTURE_2D", gl.Disable(GL_TEXTURE_2D));
+      case 5: {
+        const float s = std::uniform_real_distribution<float>(-2, 2)(texRng_), t = std::uniform_real_distribution<float>(-2, 2)(texRng_);
+        return CALL("TexCoord2f", gl.TexCoord2f(s, t));
+      }
+      case 6: {
+        const GLuint n = texPick(3);
+        return CALL("BindTexture " + std::to_string(n), gl.BindTexture(GL_TEXTURE_2D, n));
+      }
+      default: {
+        // An affine texture matrix, the mode put back: a projective one (q = 0 somewhere) takes
+        // the sampler into NaN coordinates, a known difference.
+        const float a = std::uniform_real_distribution<float>(0, 360)(texRng_);
+        const float k = std::uniform_real_distribution<float>(0.5f, 2.5f)(texRng_);
+        return CALL("TextureMatrix", gl.MatrixMode(GL_TEXTURE); gl.Rotatef(a, 0, 0, 1); gl.Scalef(k, k, 1);
+                    gl.MatrixMode(GL_MODELVIEW));
+      }
+    }
+  }
+
   // Bad input Mesa defines a result for (docs/robustness.md): NaN, infinities and huge values in
   // float arguments, viewport origins beyond the bounds, scissor boxes whose sums overflow.
   Call edge() {
@@ -275,8 +330,9 @@ class Generator {
     return v[pick(sizeof v / sizeof v[0])];
   }
 
-  std::mt19937 rng_;
+  std::mt19937 rng_, texRng_;
   uint32_t pick(uint32_t n) { return std::uniform_int_distribution<uint32_t>(0, n - 1)(rng_); }
+  uint32_t texPick(uint32_t n) { return std::uniform_int_distribution<uint32_t>(0, n - 1)(texRng_); }
   float val() { return std::uniform_real_distribution<float>(-1, 1)(rng_); }
   GLenum cap() {
     static const GLenum caps[] = {GL_LIGHTING, GL_LIGHT0, GL_LIGHT1, GL_COLOR_MATERIAL, GL_NORMALIZE,
@@ -303,6 +359,7 @@ class Generator {
     for (size_t i = 0; i + 5 < v.size(); i += 6) {
       gl.Normal3f(v[i + 3], v[i + 4], v[i + 5]);
       gl.Color3f(0.5f + 0.5f * v[i + 3], 0.5f + 0.5f * v[i + 4], 0.5f);
+      if (i % 12 == 0) gl.TexCoord2f(2 * v[i + 4], 2 * v[i + 5]);  // every other vertex
       gl.Vertex3f(v[i], v[i + 1], v[i + 2]);
     }
     gl.End();

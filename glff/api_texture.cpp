@@ -77,6 +77,17 @@ bool validType(GLenum type) {
 // base format's expansion). Source groups become R, G, B, A with (0, 0, 0, 1) for what they lack and
 // luminance copied to R, G and B (GL 1.5 section 3.6.4); floats become bytes as Mesa's
 // _mesa_float_to_unorm does (clamp, then x * 255 rounded to even).
+// Whether the unpack state's offsets of a w x h image fit in 64 bits (skip rows times a row length
+// near 2^31 need not): where they do not, no memory could hold what the state describes.
+bool unpackAddressable(const PixelStore& ps, int w, int h, GLenum format, GLenum type) {
+  const int64_t elem = int64_t(formatComponents(format)) * (type == GL_FLOAT ? 4 : 1);
+  const int64_t rowPixels = ps.rowLength > 0 ? ps.rowLength : w;
+  int64_t row = 0, skip = 0, last = 0;
+  return !__builtin_mul_overflow(rowPixels, elem + ps.alignment, &row) &&
+         !__builtin_mul_overflow(int64_t(ps.skipRows) + h, row, &skip) &&
+         !__builtin_mul_overflow(int64_t(ps.skipPixels) + w, elem, &last) && !__builtin_add_overflow(skip, last, &last);
+}
+
 std::vector<uint8_t> unpackImage(const PixelStore& ps, int w, int h, GLenum format, GLenum type, const void* pixels,
                                  GLenum base) {
   std::vector<uint8_t> out(size_t(w) * size_t(h) * 4);
@@ -158,7 +169,10 @@ bool unitZero(ContextImpl& c, const char* what) {
 
 // glTexParameter*v after the target check (set_tex_parameteri / set_tex_parameterf).
 void texParameter(ContextImpl& c, TextureObject& t, GLenum pname, const float* v) {
-  const GLenum e = static_cast<GLenum>(static_cast<GLint>(v[0]));
+  // A float parameter of an enum or integer pname goes to GLint as x86 converts (cvttss2si: INT_MIN
+  // out of range and for NaN), as Mesa's (GLint) cast does there.
+  const GLint asInt = lanes::Scalar::truncate(v[0]);
+  const GLenum e = static_cast<GLenum>(asInt);
   auto set = [&](GLenum& field, std::initializer_list<GLenum> allowed) {
     if (!oneOf(e, allowed)) return c.setError(GL_INVALID_ENUM);
     setState(c, GL_TEXTURE_BIT, field, e);
@@ -182,7 +196,7 @@ void texParameter(ContextImpl& c, TextureObject& t, GLenum pname, const float* v
     case GL_TEXTURE_MAX_LOD: return setState(c, GL_TEXTURE_BIT, t.maxLod, v[0]);
     case GL_TEXTURE_LOD_BIAS: return setState(c, GL_TEXTURE_BIT, t.lodBias, v[0]);
     case GL_TEXTURE_BASE_LEVEL: case GL_TEXTURE_MAX_LEVEL: {
-      const GLint level = static_cast<GLint>(v[0]);
+      const GLint level = asInt;
       if (level < 0) return c.setError(GL_INVALID_VALUE);
       return setState(c, GL_TEXTURE_BIT, pname == GL_TEXTURE_BASE_LEVEL ? t.baseLevel : t.maxLevel, level);
     }
@@ -227,7 +241,7 @@ void texEnv(ContextImpl& c, GLenum target, GLenum pname, const float* v) {
   TextureUnit& u = c.textures.unit;
   switch (pname) {
     case GL_TEXTURE_ENV_MODE: {
-      const GLenum mode = static_cast<GLenum>(static_cast<GLint>(v[0]));
+      const GLenum mode = static_cast<GLenum>(lanes::Scalar::truncate(v[0]));
       if (!oneOf(mode, {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD, GL_COMBINE})) return c.setError(GL_INVALID_ENUM);
       return setState(c, GL_TEXTURE_BIT, u.envMode, mode);
     }
@@ -317,6 +331,10 @@ void texImage2D(ContextImpl& c, GLenum target, GLint level, GLint internal, GLsi
     if (ps.rowLength == 0) ps.rowLength = width;
     ps.skipPixels += 1;
     ps.skipRows += 1;
+  }
+  if (!unpackAddressable(ps, w, h, format, type)) {
+    warnUnimplemented("texture unpack offsets beyond 64 bits (nothing read; the image is zeros)");
+    return;
   }
   img.rgba = unpackImage(ps, w, h, format, type, pixels, base);
 }
@@ -519,6 +537,10 @@ void Context::exec_TexSubImage2D(GLenum target, GLint level, GLint x, GLint y, G
     return c.setError(GL_INVALID_OPERATION);
   }
   if (width == 0 || height == 0 || !pixels) return;
+  if (!unpackAddressable(c.arrays.unpack, width, height, format, type)) {
+    warnUnimplemented("texture unpack offsets beyond 64 bits (nothing read)");
+    return;
+  }
   c.changed(GL_TEXTURE_BIT);
   if (img.rgba.empty()) img.rgba.assign(size_t(img.width) * size_t(img.height) * 4, 0);
   const std::vector<uint8_t> sub = unpackImage(c.arrays.unpack, width, height, format, type, pixels, img.baseFormat);
@@ -576,7 +598,7 @@ void Context::exec_GetTexParameteriv(GLenum target, GLenum pname, GLint* params)
   for (int k = 0; k < paramCount(pname); ++k)
     params[k] = pname == GL_TEXTURE_BORDER_COLOR ? floatToInt(mesa::saturate(v[k]))  // clamped (texparam.c)
                 : pname == GL_TEXTURE_PRIORITY    ? floatToInt(v[k])
-                                                  : static_cast<GLint>(v[k]);
+                                                  : lanes::Scalar::truncate(v[k]);  // (GLint) casts in texparam.c
 }
 
 void Context::exec_GetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* params) {
@@ -652,7 +674,7 @@ void Context::exec_GetTexEnviv(GLenum target, GLenum pname, GLint* params) {
   getTexEnv(c, target, pname, v);
   if (!params) return;
   for (int k = 0; k < paramCount(pname); ++k)
-    params[k] = pname == GL_TEXTURE_ENV_COLOR ? floatToInt(v[k]) : static_cast<GLint>(v[k]);
+    params[k] = pname == GL_TEXTURE_ENV_COLOR ? floatToInt(v[k]) : lanes::Scalar::truncate(v[k]);
 }
 
 }  // namespace glff

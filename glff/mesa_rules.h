@@ -360,9 +360,10 @@ inline int nearestTexel(float s, int n, bool repeat) {
 // The 8-bit sampler's linear texels and weight on one axis (lp_build_sample_wrap_linear_int):
 // i0, i1 and w in [0, 255], 8 fraction bits.
 inline void linearTexels8(float s, int n, bool repeat, int& i0, int& i1, int& w) {
-  int k;
-  if (repeat && !powerOfTwo(n)) k = iroundEven((fractSafe(s) * static_cast<float>(n)) * 256.0f) - 128;
-  else k = iroundEven(s * static_cast<float>(n << 8)) - 128;  // cvtps2dq, INT_MIN out of range
+  // cvtps2dq gives INT_MIN for NaN and out-of-range values; the - 128 wraps as the vector lanes do.
+  const int32_t r = repeat && !powerOfTwo(n) ? iroundEven((fractSafe(s) * static_cast<float>(n)) * 256.0f)
+                                             : iroundEven(s * static_cast<float>(n << 8));
+  const int k = static_cast<int32_t>(static_cast<uint32_t>(r) - 128u);
   i0 = k >> 8;
   w = k & 255;
   if (repeat && powerOfTwo(n)) {
@@ -387,13 +388,16 @@ inline int lerp8(int w, int a, int b) { return (a + ((w * (b - a) + 128) >> 8)) 
 inline void linearTexelsFloat(float s, int n, GLenum wrap, int& i0, int& i1, float& w) {
   const float fn = static_cast<float>(n);
   float u;
+  // lp_build_clamp is max then min with x86 semantics (a NaN first operand gives the second).
+  auto maxps = [](float a, float b) { return a > b ? a : b; };
+  auto minps = [](float a, float b) { return a < b ? a : b; };
   switch (wrap) {
-    case GL_CLAMP: u = std::clamp(s * fn, 0.0f, fn) - 0.5f; break;
+    case GL_CLAMP: u = minps(maxps(s * fn, 0.0f), fn) - 0.5f; break;
     case GL_REPEAT:
       u = powerOfTwo(n) ? s * fn - 0.5f
                         : (s - lanes::Scalar::floorClamped(std::clamp(s, -2147483648.0f, 2147483520.0f))) * fn - 0.5f;
       break;
-    default: u = std::max(std::min(s * fn, fn) - 0.5f, 0.0f); break;  // GL_CLAMP_TO_EDGE
+    default: u = maxps(minps(s * fn, fn) - 0.5f, 0.0f); break;  // GL_CLAMP_TO_EDGE
   }
   const float f = lanes::Scalar::floorClamped(std::clamp(u, -2147483648.0f, 2147483520.0f));
   i0 = lanes::Scalar::truncate(f);

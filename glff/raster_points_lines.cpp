@@ -64,8 +64,10 @@ void rasterPoint(const RasterState& rs, const ClipVertex& v) {
     x0 = (X >> 8) - (iw - 1) / 2;
     y0 = (Y >> 8) - (iw - 1) / 2;
   } else {
-    x0 = ((X + 128) >> 8) - iw / 2;
-    y0 = ((Y + 128) >> 8) - iw / 2;
+    // Also wrapping: Y can be INT_MAX (INT_MIN - 1 above).
+    auto plusHalf = [](int v) { return static_cast<int>(static_cast<uint32_t>(v) + 128u); };
+    x0 = (plusHalf(X) >> 8) - iw / 2;
+    y0 = (plusHalf(Y) >> 8) - iw / 2;
   }
   float color[7];
   gatherColor(rs, v, color);

@@ -457,7 +457,7 @@ class Fuzzer {
 
   void op() {
     Gl& gl = gl_;
-    switch (in_.byte() % 40) {
+    switch (in_.byte() % 42) {
       case 0: case 1: {  // any entry point, pointers null
         const auto& E = entries();
         const Entry& e = E[in_.below(static_cast<uint32_t>(E.size()))];
@@ -645,7 +645,121 @@ class Fuzzer {
         fillArrays(at, 4 * (1 + in_.small(16)));
         break;
       }
+      case 39: case 40: textureCall(); break;
       default: readBack(); break;
+    }
+  }
+
+  // Textures: images whose data the unpack state reads from a buffer of exactly the size it needs
+  // (ASan sees any read past it), sub-images, parameters, the environment, objects, coordinates.
+  void textureCall() {
+    Gl& gl = gl_;
+    static constexpr GLenum kTargets[] = {GL_TEXTURE_2D, GL_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_2D,
+                                          GL_TEXTURE_CUBE_MAP_POSITIVE_X, GL_TEXTURE_3D};
+    static constexpr GLenum kTexFormats[] = {GL_RGBA, GL_RGB, GL_BGRA, GL_BGR, GL_LUMINANCE, GL_LUMINANCE_ALPHA,
+                                             GL_ALPHA, GL_RED, GL_INTENSITY, GL_DEPTH_COMPONENT};
+    static constexpr GLint kInternal[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_INTENSITY, GL_LUMINANCE_ALPHA,
+                                          1, 2, 3, 4, 5, 0, GL_RGBA4, GL_RGB8, GL_R3_G3_B2, GL_BGRA};
+    static constexpr GLenum kTexTypes[] = {GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, GL_FLOAT, GL_UNSIGNED_SHORT, GL_BYTE,
+                                           GL_UNSIGNED_SHORT_5_6_5, GL_RGBA};
+    static constexpr GLenum kParams[] = {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S,
+                                         GL_TEXTURE_WRAP_T, GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_PRIORITY,
+                                         GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL, GL_GENERATE_MIPMAP, GL_TEXTURE_WIDTH};
+    static constexpr GLint kValues[] = {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_LINEAR,
+                                        GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT,
+                                        0, 1, -1};
+    static constexpr GLenum kEnvModes[] = {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD, GL_COMBINE};
+    switch (in_.byte() % 8) {
+      case 0: case 1: {
+        const bool sub = in_.byte() % 4 == 0;
+        const GLenum target = in_.e(kTargets);
+        const GLint level = in_.byte() % 8 ? in_.small(3) : in_.i();
+        const GLsizei w = in_.byte() % 8 ? in_.small(10) : in_.i(), h = in_.byte() % 8 ? in_.small(10) : in_.i();
+        const GLint border = in_.byte() % 4 ? 0 : in_.small(3) - 1;
+        const GLenum format = in_.e(kTexFormats), type = in_.e(kTexTypes);
+        const GLint internal = in_.byte() % 8 ? in_.pick(kInternal) : in_.i();
+        const int n = format == GL_RGBA || format == GL_BGRA ? 4 : format == GL_RGB || format == GL_BGR ? 3
+                      : format == GL_LUMINANCE_ALPHA ? 2 : 1;
+        const int s = type == GL_UNSIGNED_BYTE || type == GL_BYTE ? 1 : type == GL_FLOAT ? 4 : 2;
+        const glff::PixelStore& ps = impl().arrays.unpack;
+        int64_t bytes = 0;
+        if (w > 0 && h > 0 && std::max({int64_t(ps.rowLength), int64_t(ps.skipRows), int64_t(ps.skipPixels),
+                                        int64_t(w), int64_t(h)}) > (1 << 16)) {
+          bytes = int64_t(1) << 40;
+        } else if (w > 0 && h > 0) {
+          const int64_t l = ps.rowLength > 0 ? ps.rowLength : w;
+          const int64_t a = ps.alignment;
+          const int64_t row = s >= a ? n * l * s : (s * n * l + a - 1) / a * a;
+          bytes = (int64_t(std::max(ps.skipRows, 0)) + h - 1) * row + (int64_t(std::max(ps.skipPixels, 0)) + w) * n * s;
+        }
+        const bool fits = bytes <= (1 << 16) && ps.skipRows >= 0 && ps.skipPixels >= 0;
+        std::vector<uint8_t> data(fits ? static_cast<size_t>(bytes) : 0);
+        uint32_t x = in_.u32();
+        for (uint8_t& b : data) b = static_cast<uint8_t>((x = x * 1664525u + 1013904223u) >> 24);
+        const void* pixels = fits && in_.byte() % 8 ? data.data() : nullptr;
+        if (sub) gl.TexSubImage2D(target, level, in_.small(6) - 1, in_.small(6) - 1, w, h, format, type, pixels);
+        else gl.TexImage2D(target, level, internal, w, h, border, format, type, pixels);
+        break;
+      }
+      case 2: {
+        const GLenum target = in_.byte() % 8 ? GLenum(GL_TEXTURE_2D) : in_.e(kTargets);
+        const GLenum pname = in_.e(kParams);
+        GLfloat fv[4];
+        GLint iv[4];
+        switch (in_.byte() % 4) {
+          case 0: CALL(TexParameteri, target, pname, in_.byte() % 4 ? in_.pick(kValues) : in_.i()); break;
+          case 1: CALL(TexParameterf, target, pname, in_.f()); break;
+          case 2: gl.TexParameterfv(target, pname, vec(fv)); break;
+          default: gl.TexParameteriv(target, pname, vec(iv)); break;
+        }
+        break;
+      }
+      case 3: {
+        GLfloat fv[4];
+        if (in_.byte() % 2) CALL(TexEnvi, GLenum(GL_TEXTURE_ENV), GLenum(GL_TEXTURE_ENV_MODE), GLint(in_.e(kEnvModes)));
+        else gl.TexEnvfv(GL_TEXTURE_ENV, in_.byte() % 4 ? GLenum(GL_TEXTURE_ENV_COLOR) : in_.anyEnum(), vec(fv));
+        break;
+      }
+      case 4: {
+        GLuint names[3] = {};
+        switch (in_.byte() % 4) {
+          case 0: gl.GenTextures(in_.small(4), names); break;
+          case 1: CALL(BindTexture, in_.byte() % 4 ? GLenum(GL_TEXTURE_2D) : in_.e(kTargets), GLuint(in_.small(6))); break;
+          case 2: {
+            names[0] = in_.small(6);
+            names[1] = in_.small(6);
+            gl.DeleteTextures(in_.small(3), names);
+            break;
+          }
+          default: (void)gl.IsTexture(in_.small(6)); break;
+        }
+        break;
+      }
+      case 5: {
+        switch (in_.byte() % 4) {
+          case 0: CALL(TexCoord2f, in_.f(), in_.f()); break;
+          case 1: CALL(TexCoord4f, in_.f(), in_.f(), in_.f(), in_.f()); break;
+          case 2: CALL(MultiTexCoord2f, GLenum(GL_TEXTURE0 + in_.small(3)), in_.f(), in_.f()); break;
+          default: CALL(TexCoord1i, in_.coordI()); break;
+        }
+        break;
+      }
+      case 6: {
+        GLint iv[4] = {};
+        GLfloat fv[4] = {};
+        gl.GetTexParameteriv(GL_TEXTURE_2D, in_.e(kParams), iv);
+        gl.GetTexLevelParameteriv(GL_TEXTURE_2D, in_.small(3), in_.byte() % 2 ? GLenum(GL_TEXTURE_WIDTH) : in_.anyEnum(), iv);
+        gl.GetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, fv);
+        break;
+      }
+      default: {
+        switch (in_.byte() % 3) {
+          case 0: gl.MatrixMode(GL_TEXTURE); break;
+          case 1: CALL(ActiveTexture, GLenum(GL_TEXTURE0 + in_.small(3))); break;
+          default: CALL(ClientActiveTexture, GLenum(GL_TEXTURE0 + in_.small(3))); break;
+        }
+        break;
+      }
     }
   }
 
