@@ -170,7 +170,9 @@ void RasterThreads::work(int t) {
       const Command& c = chunk.cmd[i];
       const RasterState& rs = states[c.state];
       if (rs.y0 >= rs.y1) continue;
-      const ClipVertex* v = &chunk.v[c.a[0]];
+      // The copied vertices of a Triangle, Line or Point command (a BatchTriangle's a[] are batch
+      // indices, which may lie past the chunk's pool: no pointer is formed from them).
+      const ClipVertex* v = c.kind == Kind::BatchTriangle ? nullptr : &chunk.v[c.a[0]];
       switch (c.kind) {
         case Kind::BatchTriangle: {
           // Rows outside the band by more than a pixel cannot be covered (setup snaps y - 0.5 to
