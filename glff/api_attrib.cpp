@@ -126,10 +126,6 @@ void Context::exec_PopAttrib() {
   // Only the groups changed since the push come back (attrib.c). A change made inside a nested
   // push/pop to a group of this frame is forgotten with the nested frame's mask, as in Mesa.
   const GLbitfield m = s.mask & c.popAttribState;
-  auto recorded = [&](GLenum cap) {
-    const auto it = c.storedCaps.find(cap);
-    return it != c.storedCaps.end() && it->second;
-  };
   auto saved = [&](GLenum cap) {
     const auto it = s.enables.stored.find(cap);
     return it != s.enables.stored.end() && it->second;
@@ -137,7 +133,7 @@ void Context::exec_PopAttrib() {
   // The recorded-only capabilities that a group restores besides the enable group.
   auto popCaps = [&](std::initializer_list<GLenum> caps) {
     bool differ = false;
-    for (GLenum cap : caps) differ |= recorded(cap) != saved(cap);
+    for (GLenum cap : caps) differ |= c.storedCap(cap) != saved(cap);
     if (differ) c.flushVertices();
     for (GLenum cap : caps) c.storedCaps[cap] = saved(cap);
   };

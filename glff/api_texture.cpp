@@ -467,43 +467,20 @@ void Context::exec_TexImage2D(GLenum target, GLint level, GLint internal, GLsize
   if (listRecording(c)) {
     // save_TexImage2D: the image is unpacked into the list now and replayed with default unpacking.
     if (listInsideBeginEnd(c)) return listCompileError(c, GL_INVALID_OPERATION);
-    std::vector<float> copy;
-    const int n = formatComponents(format);
-    const bool simple = n && (type == GL_UNSIGNED_BYTE || type == GL_FLOAT) && pixels && width > 0 && height > 0 &&
-                        width <= kMaxTextureSize + 2 && height <= kMaxTextureSize + 2;
-    if (simple) {
-      const PixelStore& ps = c.arrays.unpack;
-      const int bytes = type == GL_FLOAT ? 4 : 1;
-      const int64_t rowPixels = ps.rowLength > 0 ? ps.rowLength : width;
-      int64_t rowStride = rowPixels * n * bytes;
-      if (bytes < ps.alignment) rowStride = (rowStride + ps.alignment - 1) / ps.alignment * ps.alignment;
-      const uint8_t* src = static_cast<const uint8_t*>(pixels) + int64_t(ps.skipRows) * rowStride +
-                           int64_t(ps.skipPixels) * n * bytes;
-      copy.resize(size_t(width) * size_t(height) * size_t(n));
-      for (int y = 0; y < height; ++y)
-        for (int x = 0; x < width * n; ++x) {
-          const uint8_t* p = src + y * rowStride + int64_t(x) * bytes;
-          if (type == GL_FLOAT) {
-            uint8_t b[4];
-            std::memcpy(b, p, 4);
-            if (ps.swapBytes) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
-            std::memcpy(&copy[size_t(y) * width * n + x], b, 4);
-          } else {
-            copy[size_t(y) * width * n + x] = *p;  // exact; replayed as bytes again
-          }
-        }
-    }
-    listRecord(c, [=, copy = std::move(copy)](Context& x) {
+    // The client image unpacked now, as RGBA bytes: replayed as GL_RGBA, each base format takes
+    // from them what it would have taken from the original groups (unpackImage's expansion), and a
+    // float was converted once, as it would be at the call.
+    const bool simple = formatComponents(format) && (type == GL_UNSIGNED_BYTE || type == GL_FLOAT) && pixels &&
+                        width > 0 && height > 0 && width <= kMaxTextureSize + 2 && height <= kMaxTextureSize + 2 &&
+                        unpackAddressable(c.arrays.unpack, width, height, format, type);
+    std::vector<uint8_t> rgba;
+    if (simple) rgba = unpackImage(c.arrays.unpack, width, height, format, type, pixels, GL_RGBA);
+    listRecord(c, [=, rgba = std::move(rgba)](Context& x) {
       ContextImpl& xc = x.impl();
       const PixelStore saved = xc.arrays.unpack;
       xc.arrays.unpack = PixelStore{};
-      xc.arrays.unpack.alignment = 1;
-      if (simple && type == GL_UNSIGNED_BYTE) {
-        std::vector<uint8_t> bytes(copy.begin(), copy.end());
-        x.exec_TexImage2D(target, level, internal, width, height, border, format, type, bytes.data());
-      } else {
-        x.exec_TexImage2D(target, level, internal, width, height, border, format, type, simple ? copy.data() : nullptr);
-      }
+      if (simple) x.exec_TexImage2D(target, level, internal, width, height, border, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+      else x.exec_TexImage2D(target, level, internal, width, height, border, format, type, nullptr);
       xc.arrays.unpack = saved;
     });
     if (!listExecuteToo(c)) return;

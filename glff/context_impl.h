@@ -65,6 +65,10 @@ struct ContextImpl {
   uint32_t drawStippleCounter = 0;
   // GL_MULTISAMPLE starts enabled (GL 1.5 table 6.14; glIsEnabled says so in Mesa).
   std::map<GLenum, bool> storedCaps{{GL_MULTISAMPLE, true}};  // valid capabilities glff records but does not act on yet
+  bool storedCap(GLenum cap) const {
+    const auto it = storedCaps.find(cap);
+    return it != storedCaps.end() && it->second;
+  }
   std::vector<AttribFrame> attribStack;  // glPushAttrib
   // The attribute groups changed since the last glPushAttrib (ctx->PopAttribState): glPopAttrib
   // restores only those, then takes back the mask the push saved (attrib.c).

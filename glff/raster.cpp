@@ -72,11 +72,7 @@ RasterState makeRasterState(ContextImpl& ctx, const DerivedState& ds) {
   // Smooth points and lines are not drawn smooth yet (they warn), but their enables still move
   // two-sided colour and polygon offset into the draw module, as llvmpipe's need_pipeline does
   // (without multisampling, which OSMesa buffers never have).
-  auto recorded = [&](GLenum cap) {
-    const auto it = ctx.storedCaps.find(cap);
-    return it != ctx.storedCaps.end() && it->second;
-  };
-  const bool lineSmooth = recorded(GL_LINE_SMOOTH), pointSmooth = recorded(GL_POINT_SMOOTH);
+  const bool lineSmooth = ctx.storedCap(GL_LINE_SMOOTH), pointSmooth = ctx.storedCap(GL_POINT_SMOOTH);
   rs.drawStages = rs.unfilled || rs.polyStipple || rs.lineStipple || lineSmooth || pointSmooth;
   rs.twoSide = twoSided && !rs.drawStages;
   rs.drawTwoSide = twoSided && rs.drawStages;
@@ -335,14 +331,16 @@ template <bool Fma>
       float st[2] = {};
       bool minified = false;
       if (rs.texture.enabled) {
-        // s/q and t/q at a pixel, as the fragment program computes them there.
+        // s/q and t/q at another pixel of the quad, as the fragment program computes them there.
         auto coords = [&](float px, float py, float out[2]) {
           const float r = 1.0f / sp.w.at<Fma>(px, py);
           const float stq[3] = {texPlanes[0].at<Fma>(px, py) * r, texPlanes[1].at<Fma>(px, py) * r,
                                 texPlanes[2].at<Fma>(px, py) * r};
           divideByQ(stq, out);
         };
-        coords(fx, fy, st);
+        const float stq[3] = {texPlanes[0].at<Fma>(fx, fy) * rw, texPlanes[1].at<Fma>(fx, fy) * rw,
+                              texPlanes[2].at<Fma>(fx, fy) * rw};  // rw: this pixel's, computed above
+        divideByQ(stq, st);
         if (rs.texture.lodSelect) {
           // The pixel's 2x2 quad, at even coordinates from the top row (lp_rast's quads).
           const float qx = static_cast<float>(x & ~1), qy = static_cast<float>(py & ~1);

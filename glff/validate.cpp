@@ -60,11 +60,6 @@ void viewportTransform(const ContextImpl& ctx, DerivedState& out) {
 
 namespace {
 
-bool capOn(const ContextImpl& c, GLenum cap) {
-  const auto it = c.storedCaps.find(cap);
-  return it != c.storedCaps.end() && it->second;
-}
-
 // _mesa_test_texobj_completeness for a 2D texture: the base level defined, and with a mipmap
 // minification filter every level down to 1x1 (or the max level), each half the one above, of the
 // same internal format.
@@ -89,8 +84,8 @@ bool complete2D(const TextureObject& t) {
 void validateTexture(ContextImpl& ctx, DerivedState& out) {
   TextureDraw& td = out.texture;
   td = TextureDraw{};
-  const bool on2D = capOn(ctx, GL_TEXTURE_2D);
-  const bool onOther = capOn(ctx, GL_TEXTURE_1D) || capOn(ctx, GL_TEXTURE_3D) || capOn(ctx, GL_TEXTURE_CUBE_MAP);
+  const bool on2D = ctx.storedCap(GL_TEXTURE_2D);
+  const bool onOther = ctx.storedCap(GL_TEXTURE_1D) || ctx.storedCap(GL_TEXTURE_3D) || ctx.storedCap(GL_TEXTURE_CUBE_MAP);
   if (onOther) warnUnimplemented("1D, 3D and cube-map texturing (drawn with the 2D texture, or untextured)");
   if (!on2D) return;
   const TextureObject& t = *ctx.textures.unit.bound2D;
