@@ -242,10 +242,10 @@ class Generator {
     }
   }
 
-  // Texturing: small images, filters, wraps, environments, the enable, texture coordinates, bindings
-  // and the texture matrix.
+  // Texturing: small images, filters, wraps, environments, the enable, texture coordinates, bindings,
+  // texgen and the texture matrix.
   Call texture() {
-    switch (texPick(8)) {
+    switch (texPick(10)) {
       case 0: {
         static const GLint internals[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_INTENSITY, GL_LUMINANCE_ALPHA, 3, 5};
         static const GLenum formats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_BGRA, GL_LUMINANCE_ALPHA};
@@ -282,6 +282,24 @@ class Generator {
       case 6: {
         const GLuint n = texPick(3);
         return CALL("BindTexture " + std::to_string(n), gl.BindTexture(GL_TEXTURE_2D, n));
+      }
+      case 7: {
+        // Texgen on s or t (q stays 1: a generated q can be 0, the NaN path of known-differences).
+        const GLenum coord = texPick(2) ? GL_S : GL_T;
+        const GLint m = std::array<GLint, 6>{GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_SPHERE_MAP, GL_REFLECTION_MAP,
+                                             GL_NORMAL_MAP, GL_LINE}[texPick(6)];
+        const bool on = texPick(4) != 0;
+        return CALL("TexGen " + std::to_string(coord) + " " + std::to_string(m) + (on ? " on" : " off"),
+                    gl.TexGeni(coord, GL_TEXTURE_GEN_MODE, m);
+                    if (on) gl.Enable(GL_TEXTURE_GEN_S + (coord - GL_S)); else gl.Disable(GL_TEXTURE_GEN_S + (coord - GL_S)));
+      }
+      case 8: {
+        const GLenum coord = texPick(2) ? GL_S : GL_T;
+        const GLenum which = texPick(2) ? GL_OBJECT_PLANE : GL_EYE_PLANE;
+        GLfloat plane[4];
+        for (GLfloat& x : plane) x = std::uniform_real_distribution<float>(-2, 2)(texRng_);
+        return CALL("TexGen plane " + std::to_string(coord) + " " + std::to_string(which),
+                    gl.TexGenfv(coord, which, plane));
       }
       default: {
         // An affine texture matrix, the mode put back: a projective one (q = 0 somewhere) takes

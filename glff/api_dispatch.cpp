@@ -48,7 +48,7 @@ constexpr ListKind listKind(std::string_view n) {
       "MultMatrixd", "LoadTransposeMatrixf", "LoadTransposeMatrixd", "MultTransposeMatrixf",
       "MultTransposeMatrixd", "Fogi", "Fogfv", "Fogiv", "PolygonStipple", "FogCoordf", "FogCoordfv", "FogCoordd",
       "FogCoorddv", "ShadeModel", "TexImage2D", "TexSubImage2D", "TexParameterfv", "TexParameteriv", "TexEnvfv",
-      "TexEnviv"};
+      "TexEnviv", "TexGenfv", "TexGendv", "TexGeniv"};
   for (std::string_view v : kVertex)
     if (n == v) return ListKind::SelfCompiled;
   return ListKind::Command;

@@ -47,10 +47,6 @@ const std::map<GLenum, const char*>& storedOnlyCaps() {
       {GL_TEXTURE_1D, "GL_TEXTURE_1D"},
       {GL_TEXTURE_3D, "GL_TEXTURE_3D"},
       {GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP"},
-      {GL_TEXTURE_GEN_S, "GL_TEXTURE_GEN_S"},
-      {GL_TEXTURE_GEN_T, "GL_TEXTURE_GEN_T"},
-      {GL_TEXTURE_GEN_R, "GL_TEXTURE_GEN_R"},
-      {GL_TEXTURE_GEN_Q, "GL_TEXTURE_GEN_Q"},
       {GL_MAP1_VERTEX_3, "GL_MAP1_VERTEX_3"},
       {GL_MAP2_VERTEX_3, "GL_MAP2_VERTEX_3"},
   };
@@ -78,7 +74,9 @@ bool* capability(ContextImpl& c, GLenum cap) {
     case GL_POLYGON_OFFSET_POINT: return &c.polygon.offsetPoint;
     case GL_POLYGON_STIPPLE: return &c.polygon.stipple;
     case GL_LINE_STIPPLE: return &c.lineStipple.enabled;
-    case GL_TEXTURE_2D: return &c.storedCaps[GL_TEXTURE_2D];  // read there by validate.cpp
+    case GL_TEXTURE_2D:  // these are read in validate.cpp
+    case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_TEXTURE_GEN_R: case GL_TEXTURE_GEN_Q:
+      return &c.storedCaps[cap];
   }
   if (storedOnlyCaps().count(cap)) return &c.storedCaps[cap];
   return nullptr;

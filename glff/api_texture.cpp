@@ -269,6 +269,56 @@ void getTexEnv(ContextImpl& c, GLenum target, GLenum pname, float* out) {
   c.setError(GL_INVALID_ENUM);
 }
 
+// A plane changes only when a value differs (TEST_EQ_4V), so an equal one flushes nothing.
+void setPlane(ContextImpl& c, float* plane, const float* v) {
+  if (std::equal(v, v + 4, plane)) return;
+  c.flushVertices();
+  c.changed(GL_TEXTURE_BIT);
+  std::copy(v, v + 4, plane);
+}
+
+// glTexGen*v after the other forms made floats of their arguments (texgen.c texgenfv).
+void texGen(ContextImpl& c, GLenum coord, GLenum pname, const float* v) {
+  if (coord < GL_S || coord > GL_Q) return c.setError(GL_INVALID_ENUM);
+  TexGen& g = c.textures.unit.gen[coord - GL_S];
+  switch (pname) {
+    case GL_TEXTURE_GEN_MODE: {
+      const GLenum mode = static_cast<GLenum>(lanes::Scalar::truncate(v[0]));
+      if (mode == g.mode) return;
+      const bool valid = mode == GL_OBJECT_LINEAR || mode == GL_EYE_LINEAR ||
+                         (mode == GL_SPHERE_MAP && (coord == GL_S || coord == GL_T)) ||
+                         ((mode == GL_REFLECTION_MAP || mode == GL_NORMAL_MAP) && coord != GL_Q);
+      if (!valid) return c.setError(GL_INVALID_ENUM);
+      return setState(c, GL_TEXTURE_BIT, g.mode, mode);
+    }
+    case GL_OBJECT_PLANE: return setPlane(c, g.objectPlane, v);
+    case GL_EYE_PLANE: {
+      // The plane through the inverse of the modelview at the call (_mesa_transform_vector).
+      Matrix& mv = c.modelview.top();
+      mv.analyse();
+      float eye[4];
+      transformVector(eye, v, mv.inv);
+      return setPlane(c, g.eyePlane, eye);
+    }
+  }
+  c.setError(GL_INVALID_ENUM);
+}
+
+// Whether the query was valid; Mesa writes nothing otherwise.
+bool getTexGen(ContextImpl& c, GLenum coord, GLenum pname, float* out) {
+  if (coord < GL_S || coord > GL_Q) return c.setError(GL_INVALID_ENUM), false;
+  const TexGen& g = c.textures.unit.gen[coord - GL_S];
+  switch (pname) {
+    case GL_TEXTURE_GEN_MODE: out[0] = float(g.mode); return true;
+    case GL_OBJECT_PLANE: std::copy(g.objectPlane, g.objectPlane + 4, out); return true;
+    case GL_EYE_PLANE: std::copy(g.eyePlane, g.eyePlane + 4, out); return true;
+  }
+  c.setError(GL_INVALID_ENUM);
+  return false;
+}
+
+int texGenCount(GLenum pname) { return pname == GL_OBJECT_PLANE || pname == GL_EYE_PLANE ? 4 : 1; }
+
 // FLOAT_TO_INT for the integer queries of colours: (GLint)(2147483647.0 * x), INT_MIN out of range (x86).
 GLint floatToInt(float x) {
   const double d = 2147483647.0 * x;
@@ -652,6 +702,58 @@ void Context::exec_GetTexEnviv(GLenum target, GLenum pname, GLint* params) {
   if (!params) return;
   for (int k = 0; k < paramCount(pname); ++k)
     params[k] = pname == GL_TEXTURE_ENV_COLOR ? floatToInt(v[k]) : lanes::Scalar::truncate(v[k]);
+}
+
+// glTexGen: the scalar forms give (param, 0, 0, 0) whatever the parameter (texgen.c), the vector
+// forms four values for a plane. Lists keep the floats and replay glTexGenfv.
+void Context::exec_TexGenf(GLenum coord, GLenum pname, GLfloat param) {
+  const float v[4] = {param, 0, 0, 0};
+  TexGenfv(coord, pname, v);
+}
+void Context::exec_TexGend(GLenum coord, GLenum pname, GLdouble param) { TexGenf(coord, pname, static_cast<float>(param)); }
+void Context::exec_TexGeni(GLenum coord, GLenum pname, GLint param) { TexGenf(coord, pname, static_cast<float>(param)); }
+void Context::exec_TexGenfv(GLenum coord, GLenum pname, const GLfloat* params) {
+  ContextImpl& c = *impl_;
+  if (!params) return;
+  float v[4] = {params[0], 0, 0, 0};
+  if (texGenCount(pname) == 4) std::copy(params, params + 4, v);
+  if (!listCompileState(c, [=](Context& x) { x.TexGenfv(coord, pname, v); })) return;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  texGen(c, coord, pname, v);
+}
+void Context::exec_TexGendv(GLenum coord, GLenum pname, const GLdouble* params) {
+  if (!params) return;
+  float v[4] = {static_cast<float>(params[0]), 0, 0, 0};
+  if (texGenCount(pname) == 4)
+    for (int k = 0; k < 4; ++k) v[k] = static_cast<float>(params[k]);
+  TexGenfv(coord, pname, v);
+}
+void Context::exec_TexGeniv(GLenum coord, GLenum pname, const GLint* params) {
+  if (!params) return;
+  float v[4] = {static_cast<float>(params[0]), 0, 0, 0};
+  if (texGenCount(pname) == 4)
+    for (int k = 0; k < 4; ++k) v[k] = static_cast<float>(params[k]);
+  TexGenfv(coord, pname, v);
+}
+void Context::exec_GetTexGenfv(GLenum coord, GLenum pname, GLfloat* params) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  float v[4] = {};
+  if (getTexGen(c, coord, pname, v) && params) std::copy(v, v + texGenCount(pname), params);
+}
+void Context::exec_GetTexGendv(GLenum coord, GLenum pname, GLdouble* params) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  float v[4] = {};
+  if (getTexGen(c, coord, pname, v) && params) std::copy(v, v + texGenCount(pname), params);
+}
+void Context::exec_GetTexGeniv(GLenum coord, GLenum pname, GLint* params) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  float v[4] = {};
+  if (!getTexGen(c, coord, pname, v) || !params) return;
+  // (GLint) casts of the floats; the mode is an enum.
+  for (int k = 0; k < texGenCount(pname); ++k) params[k] = lanes::Scalar::truncate(v[k]);
 }
 
 }  // namespace glff

@@ -88,6 +88,9 @@ inline float dp3(float ax, float ay, float az, float bx, float by, float bz) {
   return (az * bz + ay * by) + ax * bx;
 }
 
+// DP4, summed from the last component in the same way.
+inline float dp4(const float* a, const float* b) { return ((a[3] * b[3] + a[2] * b[2]) + a[1] * b[1]) + a[0] * b[0]; }
+
 // RSQ: 1/sqrt(|x|) with a correctly rounded sqrt and an IEEE divide (lp_build_rsqrt; the
 // rsqrtps+Newton path is disabled in 22.3).
 inline float rsq(float x) { return 1.0f / std::sqrt(std::fabs(x)); }

@@ -530,7 +530,7 @@ class Assembler {
   // larger window extent, max(|dx|, |dy|) (its Euclidean length for smooth lines); pixel i along it is on when bit ((counter + i) / factor)
   // mod 16 of the pattern is set. Each run of on pixels is emitted as a line from t0 to t1 of the
   // way, its vertices interpolated linearly in window space (screen_interp: position with 1/w,
-  // colours and fog coordinate alike); the counter then moves on by the length rounded up.
+  // colours, texture coordinates and fog coordinate alike); the counter then moves on by the length rounded up.
   template <class Emit>
   void stippleLine(const ClipVertex& a, const ClipVertex& b, Emit emit) {
     const float x0 = a.win[0], x1 = b.win[0], y0 = a.win[1], y1 = b.win[1];
@@ -583,6 +583,7 @@ class Assembler {
     for (int i = 0; i < 4; ++i) out.win[i] = mix(a.win[i], b.win[i]);
     for (int s = 0; s < 4; ++s)
       for (int c = 0; c < 4; ++c) out.color[s][c] = mix(a.color[s][c], b.color[s][c]);
+    for (int c = 0; c < 4; ++c) out.tex[c] = mix(a.tex[c], b.tex[c]);
     out.fog = mix(a.fog, b.fog);
   }
 

@@ -44,12 +44,21 @@ struct TextureObject {
   GLenum compareMode = GL_NONE, compareFunc = GL_LEQUAL, depthMode = GL_LUMINANCE;
 };
 
-// Texture unit 0: its bindings (the default objects are name 0) and environment.
+// Texture-coordinate generation for one of s, t, r, q (texgen.c, GL 1.5 section 2.11.4).
+struct TexGen {
+  GLenum mode = GL_EYE_LINEAR;
+  float objectPlane[4] = {0, 0, 0, 0};
+  float eyePlane[4] = {0, 0, 0, 0};  // in eye coordinates: glTexGen takes it through the inverse modelview
+};
+
+// Texture unit 0: its bindings (the default objects are name 0), environment and texgen.
 struct TextureUnit {
   std::shared_ptr<TextureObject> bound1D, bound2D, bound3D, boundCube;
   GLenum envMode = GL_MODULATE;
   float envColor[4] = {0, 0, 0, 0};  // clamped to [0, 1] when set
   float lodBias = 0.0f;  // GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS
+  std::array<TexGen, 4> gen;  // s, t, r, q; the planes of s and t start as (1,0,0,0) and (0,1,0,0)
+  TextureUnit() { gen[0].objectPlane[0] = gen[0].eyePlane[0] = gen[1].objectPlane[1] = gen[1].eyePlane[1] = 1.0f; }
 };
 
 struct TextureState {

@@ -24,6 +24,26 @@ template <class F>
   return mesa::mad(w, m[12 + row], r);
 }
 
+// The normal lighting and texgen read (get_transformed_normal), in place. In eye space: the
+// inverse-transpose of the modelview's upper 3x3, as three DP3 with columns of the CPU-computed
+// inverse `inv`.
+template <class L>
+[[gnu::always_inline]] inline void transformNormal(const NormalRule& rule, const float* inv, typename L::F (&v)[3]) {
+  using F = typename L::F;
+  if (rule.raw) return;
+  if (rule.eyeSpace) {
+    const F t[3] = {v[0], v[1], v[2]};
+    for (int r = 0; r < 3; ++r) v[r] = mesa::dp3(t, inv + 4 * r);
+  }
+  if (rule.normalize) {
+    const F s = mesa::rsqT<L>(mesa::dp3(v, v));
+    for (F& c : v) c *= s;
+  } else if (rule.multiply) {
+    // Multiplying by a scale of exactly 1.0 changes no bit, so it is left out.
+    for (F& c : v) c *= rule.scale;
+  }
+}
+
 // Clip position, and with lighting the eye position and normal, of vertices [begin, end).
 template <class L>
 [[gnu::always_inline]] inline void transformKernel(const DerivedState& ds, const VertexBatch& in, VertexOutputs& out,
@@ -32,11 +52,7 @@ template <class L>
   const float* mvp = ds.mvp;
   const LightingKey& key = ds.key;
   const float* mv = ds.eyeFromObject->m;
-  // Normals (get_transformed_normal). In eye space: the inverse-transpose of the modelview's upper
-  // 3x3, as three DP3 with columns of the CPU-computed inverse.
   const float* inv = ds.eyeFromObject->inv;
-  const bool raw = !key.eyeSpace && !key.normalize && key.rescale;
-  const bool scale = !key.normalize && key.eyeSpace == key.rescale && ds.normalScale != 1.0f;
   for (size_t i = begin; i < end; i += L::W) {
     const F x = L::load(&in.x[i]), y = L::load(&in.y[i]), z = L::load(&in.z[i]), w = L::load(&in.w[i]);
     for (int r = 0; r < 4; ++r) L::store(&out.clip[r][i], rowTransform(mvp, r, x, y, z, w));
@@ -45,19 +61,7 @@ template <class L>
     if (key.needVertexPosition)
       for (int r = 0; r < 3; ++r) L::store(&out.pos[r][i], rowTransform(mv, r, x, y, z, w));
     F v[3] = {L::load(&in.nx[i]), L::load(&in.ny[i]), L::load(&in.nz[i])};
-    if (!raw) {
-      if (key.eyeSpace) {
-        const F t[3] = {v[0], v[1], v[2]};
-        for (int r = 0; r < 3; ++r) v[r] = mesa::dp3(t, inv + 4 * r);
-      }
-      if (key.normalize) {
-        const F s = mesa::rsqT<L>(mesa::dp3(v, v));
-        for (F& c : v) c *= s;
-      } else if (scale) {
-        // Multiplying by a scale of exactly 1.0 changes no bit, so it is left out.
-        for (F& c : v) c *= ds.normalScale;
-      }
-    }
+    transformNormal<L>(ds.normalRule, inv, v);
     for (int r = 0; r < 3; ++r) L::store(&out.nrm[r][i], v[r]);
   }
 }

@@ -60,6 +60,17 @@ void viewportTransform(const ContextImpl& ctx, DerivedState& out) {
 
 namespace {
 
+// get_transformed_normal's choices, with STATE_NORMAL_SCALE (light.c update_modelview_scale).
+NormalRule normalRule(const Matrix& mv, bool eyeSpace, bool normalize, bool rescale) {
+  NormalRule r;
+  r.eyeSpace = eyeSpace;
+  r.normalize = normalize;
+  r.raw = !eyeSpace && !normalize && rescale;
+  r.scale = modelViewInvScale(mv, eyeSpace);
+  r.multiply = !normalize && eyeSpace == rescale && r.scale != 1.0f;
+  return r;
+}
+
 // _mesa_test_texobj_completeness for a 2D texture: the base level defined, and with a mipmap
 // minification filter every level down to 1x1 (or the max level), each half the one above, of the
 // same internal format.
@@ -81,9 +92,29 @@ bool complete2D(const TextureObject& t) {
 
 // What the fragment program samples on unit 0 (texstate.c update_texture_state): the enabled
 // target of highest priority (cube map, 3D, 2D, 1D); only 2D is implemented.
+// Texgen on unit 0 (texgen.c state, update_texgen, translate_texgen): only with the unit on.
+void validateTexGen(const ContextImpl& ctx, DerivedState& out) {
+  static constexpr GLenum kEnables[4] = {GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T, GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q};
+  for (int j = 0; j < 4; ++j) {
+    if (!ctx.storedCap(kEnables[j])) continue;
+    const TexGen& g = ctx.textures.unit.gen[j];
+    switch (g.mode) {
+      case GL_OBJECT_LINEAR: out.texGen[j] = TexGenMode::ObjectLinear; break;
+      case GL_EYE_LINEAR: out.texGen[j] = TexGenMode::EyeLinear; break;
+      case GL_SPHERE_MAP: out.texGen[j] = TexGenMode::SphereMap; break;
+      case GL_REFLECTION_MAP: out.texGen[j] = TexGenMode::ReflectionMap; break;
+      case GL_NORMAL_MAP: out.texGen[j] = TexGenMode::NormalMap; break;
+    }
+    std::memcpy(out.texGenPlane[j], g.mode == GL_OBJECT_LINEAR ? g.objectPlane : g.eyePlane, sizeof out.texGenPlane[j]);
+    out.texGenOn = true;
+  }
+}
+
 void validateTexture(ContextImpl& ctx, DerivedState& out) {
   TextureDraw& td = out.texture;
   td = TextureDraw{};
+  out.texGen = {};
+  out.texGenOn = false;
   const bool on2D = ctx.storedCap(GL_TEXTURE_2D);
   const bool onOther = ctx.storedCap(GL_TEXTURE_1D) || ctx.storedCap(GL_TEXTURE_3D) || ctx.storedCap(GL_TEXTURE_CUBE_MAP);
   if (onOther) warnUnimplemented("1D, 3D and cube-map texturing (drawn with the 2D texture, or untextured)");
@@ -93,6 +124,7 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
   // enabled targets that are complete; measured against OSMesa for every environment).
   if (!complete2D(t)) return;
   td.enabled = true;
+  validateTexGen(ctx, out);
   td.envMode = ctx.textures.unit.envMode;
   // The environment colour reaches the fragment program clamped to [0, 1], with a float buffer too
   // (measured: conformance/scenes/texture/env-blend-rgb-linear-float-out-of-range-color.scene).
@@ -167,8 +199,13 @@ void validate(ContextImpl& ctx, DerivedState& out) {
   key = LightingKey{};
   out.flat = L.shadeModel == GL_FLAT;
   key.enabled = L.enabled;
+  // _mesa_update_tnl_spaces: texgen from eye coordinates or normals (TEXGEN_NEED_EYE_COORD) puts
+  // the whole vertex program, lighting included, in eye space.
+  bool texGenEye = false;
+  for (TexGenMode m : out.texGen) texGenEye |= m != TexGenMode::None && m != TexGenMode::ObjectLinear;
   if (!L.enabled) {
     out.colorSum = false;  // GL_COLOR_SUM is not implemented yet; secondary colour only with lighting
+    out.normalRule = normalRule(mv, texGenEye, L.normalize, L.rescaleNormal);
     return;
   }
 
@@ -187,7 +224,7 @@ void validate(ContextImpl& ctx, DerivedState& out) {
   const bool needVertices = anyPositional || anySpot || key.separateSpecular || key.localViewer;
   // _mesa_update_tnl_spaces: lighting under a modelview that is not length-preserving (by its
   // flags, which glLoadIdentity leaves sticky) also needs eye coordinates.
-  key.eyeSpace = needVertices || !mv.isLengthPreserving();
+  key.eyeSpace = needVertices || !mv.isLengthPreserving() || texGenEye;
   key.normalize = L.normalize;
   key.rescale = L.rescaleNormal;
   // set_material_flags (ffvertex_prog.c): colour material reads the vertex colour only when the
@@ -212,8 +249,7 @@ void validate(ContextImpl& ctx, DerivedState& out) {
     key.twoSide = false;
   key.backProductQuirk = key.backProductQuirk && key.twoSide;
 
-  // STATE_NORMAL_SCALE (light.c update_modelview_scale).
-  out.normalScale = modelViewInvScale(mv, key.eyeSpace);
+  out.normalRule = normalRule(mv, key.eyeSpace, key.normalize, key.rescale);
 
   // compute_light_positions (light.c): _EyeZDir, _Position, _NormSpotDirection.
   if (key.eyeSpace) {

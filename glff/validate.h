@@ -51,6 +51,19 @@ struct LightDerived {
   float prodAmbient[2][3] = {}, prodDiffuse[2][3] = {}, prodSpecular[2][3] = {};
 };
 
+enum class TexGenMode : uint8_t { None, ObjectLinear, EyeLinear, SphereMap, ReflectionMap, NormalMap };
+
+// How the vertex program turns the object normal into the one lighting and texgen use
+// (ffvertex_prog.c get_transformed_normal): untouched, or through the inverse-transpose modelview
+// in eye space, then normalised or multiplied by STATE_NORMAL_SCALE.
+struct NormalRule {
+  bool raw = true;         // the object normal as it is
+  bool eyeSpace = false;   // through the modelview's inverse-transpose
+  bool normalize = false;  // GL_NORMALIZE
+  bool multiply = false;   // by `scale` (left out where it is exactly 1)
+  float scale = 1.0f;
+};
+
 // Where the vertex program takes the fog coordinate from (ffvertex_prog.c translate_fog_distance_mode).
 enum class FogSource { None, EyePlaneAbs, EyePlane, EyeRadial, Attribute };
 
@@ -64,7 +77,6 @@ struct DerivedState {
   float shininess[2] = {0, 0};
   float emission[2][3] = {};
   float materialAmbient[2][3] = {};
-  float normalScale = 1.0f;  // STATE_NORMAL_SCALE (_ModelViewInvScale)
   float eyeZDir[3] = {0, 0, 1};
 
   float mvp[16] = {};        // clipFromObject, column-major (ctx->_ModelProjectMatrix)
@@ -91,6 +103,13 @@ struct DerivedState {
   TextureDraw texture;
   bool texMatrix = false;
   float texMatrixM[16] = {};
+  // Texgen per coordinate (translate_texgen), None where the coordinate is copied from the vertex;
+  // eye-plane modes make the whole vertex program work in eye space (TEXGEN_NEED_EYE_COORD).
+  std::array<TexGenMode, 4> texGen{};
+  float texGenPlane[4][4] = {};  // the object or eye plane each linear mode takes
+  bool texGenOn = false;
+  // The normal lighting and texgen read (get_transformed_normal).
+  NormalRule normalRule;
 };
 
 void validate(ContextImpl& ctx, DerivedState& out);

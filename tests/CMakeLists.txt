@@ -10,6 +10,7 @@ endfunction()
 
 glff_unit_test(matrix_test)
 glff_unit_test(lighting_test)
+glff_unit_test(texgen_test)
 glff_unit_test(raster_test)
 glff_unit_test(mesa_rules_test)
 glff_unit_test(api_test)

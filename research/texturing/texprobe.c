@@ -19,6 +19,17 @@
  *   pquads4 N                (like pquads with x y s t r q r g b a, glTexCoord4f)
  *   tris N                    (N triangles follow, 3 vertices each:
  *                              x y z w  s t r q  cr cg cb ca)
+ *   level L w h IFMT FMT      (glTexImage2D level L of the bound texture; data follows,
+ *                              w*h*ncomp(FMT) bytes; "level L w h IFMT FMT nodata" passes NULL)
+ *   newtex                    (glGenTextures + bind, filters NEAREST; then use "level")
+ *   texi PNAME VAL            (glTexParameteri(GL_TEXTURE_2D, PNAME, VAL))
+ *   texf PNAME VAL            (glTexParameterf(GL_TEXTURE_2D, PNAME, VAL))
+ *   envf TARGET PNAME VAL     (glTexEnvf)
+ *   genmipext                 (glGenerateMipmap(GL_TEXTURE_2D) via glGetProcAddress)
+ *   dumplevels FMT file       (glGetTexImage of every level that exists, FMT/UNSIGNED_BYTE,
+ *                              written as "L w h" header line + raw bytes, one after another)
+ *   glubuild w h IFMT FMT data  (gluBuild2DMipmaps; only in texprobe_glu, built with
+ *                              gcc -DTP_GLU -O1 -o texprobe_glu texprobe.c -lOSMesa -lGLU)
  *   hexfloats                 (subsequent float tokens may be C99 hex floats;
  *                              strtof handles both anyway)
  *   end
@@ -28,6 +39,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#ifdef TP_GLU
+#include <GL/glu.h>
+#endif
 
 static FILE *in;
 static char tok[256];
@@ -83,6 +97,68 @@ int main(int argc, char **argv) {
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
       glTexImage2D(GL_TEXTURE_2D, 0, ifmt, w, h, 0, fmt, GL_UNSIGNED_BYTE, d);
       free(d);
+    } else if (!strcmp(t, "newtex")) {
+      GLuint id;
+      glGenTextures(1, &id);
+      glBindTexture(GL_TEXTURE_2D, id);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+      glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
+    } else if (!strcmp(t, "level")) {
+      int L = nexti(), w = nexti(), h = nexti();
+      GLenum ifmt = nexti(), fmt = nexti();
+      int n = w * h * ncomp(fmt);
+      long pos = ftell(in);
+      next();
+      unsigned char *d = NULL;
+      if (strcmp(tok, "nodata")) {
+        fseek(in, pos, SEEK_SET);
+        d = malloc(n > 0 ? n : 1);
+        for (int i = 0; i < n; i++) d[i] = (unsigned char)nexti();
+      }
+      glTexImage2D(GL_TEXTURE_2D, L, ifmt, w, h, 0, fmt, GL_UNSIGNED_BYTE, d);
+      free(d);
+#ifdef TP_GLU
+    } else if (!strcmp(t, "glubuild")) {   /* glubuild w h IFMT FMT data: gluBuild2DMipmaps */
+      int w = nexti(), h = nexti();
+      GLenum ifmt = nexti(), fmt = nexti();
+      int n = w * h * ncomp(fmt);
+      unsigned char *d = malloc(n);
+      for (int i = 0; i < n; i++) d[i] = (unsigned char)nexti();
+      GLint r = gluBuild2DMipmaps(GL_TEXTURE_2D, ifmt, w, h, fmt, GL_UNSIGNED_BYTE, d);
+      if (r) fprintf(stderr, "gluBuild2DMipmaps: %d\n", r);
+      free(d);
+#endif
+    } else if (!strcmp(t, "texi")) {
+      GLenum pn = nexti(); GLint v = nexti();
+      glTexParameteri(GL_TEXTURE_2D, pn, v);
+    } else if (!strcmp(t, "texf")) {
+      GLenum pn = nexti(); float v = nextf();
+      glTexParameterf(GL_TEXTURE_2D, pn, v);
+    } else if (!strcmp(t, "envf")) {
+      GLenum tg = nexti(), pn = nexti(); float v = nextf();
+      glTexEnvf(tg, pn, v);
+    } else if (!strcmp(t, "genmipext")) {
+      void (*gm)(GLenum) = (void (*)(GLenum))OSMesaGetProcAddress("glGenerateMipmap");
+      if (!gm) gm = (void (*)(GLenum))OSMesaGetProcAddress("glGenerateMipmapEXT");
+      if (!gm) { fprintf(stderr, "no glGenerateMipmap\n"); return 1; }
+      gm(GL_TEXTURE_2D);
+    } else if (!strcmp(t, "dumplevels")) {
+      GLenum fmt = nexti(); next();
+      FILE *o = fopen(tok, "wb");
+      glPixelStorei(GL_PACK_ALIGNMENT, 1);
+      for (int L = 0; L < 16; L++) {
+        GLint w = 0, h = 0;
+        glGetTexLevelParameteriv(GL_TEXTURE_2D, L, GL_TEXTURE_WIDTH, &w);
+        glGetTexLevelParameteriv(GL_TEXTURE_2D, L, GL_TEXTURE_HEIGHT, &h);
+        if (w <= 0 || h <= 0) continue;
+        size_t n = (size_t)w * h * ncomp(fmt);
+        unsigned char *d = malloc(n);
+        glGetTexImage(GL_TEXTURE_2D, L, fmt, GL_UNSIGNED_BYTE, d);
+        fprintf(o, "%d %d %d\n", L, w, h);
+        fwrite(d, 1, n, o);
+        free(d);
+      }
+      fclose(o);
     } else if (!strcmp(t, "filter")) {
       GLenum mn = nexti(), mg = nexti();
       glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, mn);

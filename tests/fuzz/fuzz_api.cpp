@@ -669,7 +669,10 @@ class Fuzzer {
                                         GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT,
                                         0, 1, -1};
     static constexpr GLenum kEnvModes[] = {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD, GL_COMBINE};
-    switch (in_.byte() % 8) {
+    static constexpr GLenum kGenModes[] = {GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_SPHERE_MAP, GL_REFLECTION_MAP,
+                                           GL_NORMAL_MAP, GL_LINEAR};
+    static constexpr GLenum kGenParams[] = {GL_TEXTURE_GEN_MODE, GL_OBJECT_PLANE, GL_EYE_PLANE, GL_TEXTURE_ENV_MODE};
+    switch (in_.byte() % 9) {
       case 0: case 1: {
         const bool sub = in_.byte() % 4 == 0;
         const GLenum target = in_.e(kTargets);
@@ -750,6 +753,26 @@ class Fuzzer {
         gl.GetTexParameteriv(GL_TEXTURE_2D, in_.e(kParams), iv);
         gl.GetTexLevelParameteriv(GL_TEXTURE_2D, in_.small(3), in_.byte() % 2 ? GLenum(GL_TEXTURE_WIDTH) : in_.anyEnum(), iv);
         gl.GetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, fv);
+        break;
+      }
+      case 7: {
+        // Texgen: modes, planes (through the modelview for the eye plane), enables, queries.
+        const GLenum coord = GL_S + in_.small(5);
+        GLfloat fv[4];
+        GLint iv[4];
+        GLdouble dv[4];
+        switch (in_.byte() % 6) {
+          case 0: CALL(TexGeni, coord, GLenum(GL_TEXTURE_GEN_MODE), GLint(in_.e(kGenModes))); break;
+          case 1: gl.TexGenfv(coord, in_.e(kGenParams), vec(fv)); break;
+          case 2: {
+            for (GLdouble& d : dv) d = in_.f();
+            gl.TexGendv(coord, in_.e(kGenParams), dv);
+            break;
+          }
+          case 3: CALL(Enable, GLenum(GL_TEXTURE_GEN_S + in_.small(4))); break;
+          case 4: gl.GetTexGenfv(coord, in_.e(kGenParams), fv); break;
+          default: gl.GetTexGeniv(coord, in_.e(kGenParams), iv); break;
+        }
         break;
       }
       default: {
