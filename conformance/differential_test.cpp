@@ -245,7 +245,7 @@ class Generator {
   // Texturing: small images, filters, wraps, environments, the enable, texture coordinates, bindings,
   // texgen and the texture matrix.
   Call texture() {
-    switch (texPick(10)) {
+    switch (texPick(11)) {
       case 0: {
         static const GLint internals[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_INTENSITY, GL_LUMINANCE_ALPHA, 3, 5};
         static const GLenum formats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_BGRA, GL_LUMINANCE_ALPHA};
@@ -259,15 +259,36 @@ class Generator {
                     gl.TexImage2D(GL_TEXTURE_2D, 0, internal, w, h, 0, format, GL_UNSIGNED_BYTE, data.data()));
       }
       case 1: {
-        const GLint f = texPick(2) ? GL_LINEAR : GL_NEAREST;
-        // One filter both ways: two filters on lines and points (sampled with the magnification
-        // filter) and with GL_CLAMP are known differences; texture_osmesa_check covers triangles.
-        const GLint g = f;
+        static const GLint mins[] = {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
+                                     GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR};
+        const GLint f = mins[texPick(6)];
+        const GLint g = texPick(2) ? GL_LINEAR : GL_NEAREST;
         const GLint ws = std::array<GLint, 3>{GL_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP}[texPick(3)];
         return CALL("TexParameter " + std::to_string(f) + " " + std::to_string(g) + " " + std::to_string(ws),
                     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, f);
                     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, g);
                     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, ws));
+      }
+      case 10: {
+        // A whole mip chain (random contents per level), so that the mipmap filters have a complete
+        // texture to sample; sometimes with a LOD bias or a base level.
+        const GLsizei w = static_cast<GLsizei>(1 + texPick(16)), h = static_cast<GLsizei>(1 + texPick(16));
+        std::vector<std::vector<GLubyte>> chain;
+        for (GLsizei lw = w, lh = h;; lw = std::max(lw / 2, 1), lh = std::max(lh / 2, 1)) {
+          chain.emplace_back(static_cast<size_t>(lw) * lh * 4);
+          for (GLubyte& b : chain.back()) b = static_cast<GLubyte>(texRng_());
+          if (lw == 1 && lh == 1) break;
+        }
+        const float bias = texPick(3) == 0 ? std::uniform_real_distribution<float>(-2, 2)(texRng_) : 0.0f;
+        const GLint base = texPick(4) == 0 ? 1 : 0;
+        return CALL("Mip chain " + std::to_string(w) + "x" + std::to_string(h),
+                    gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+                    for (size_t l = 0, lw = w, lh = h; l < chain.size(); ++l, lw = std::max<size_t>(lw / 2, 1),
+                                lh = std::max<size_t>(lh / 2, 1))
+                        gl.TexImage2D(GL_TEXTURE_2D, GLint(l), GL_RGBA, GLsizei(lw), GLsizei(lh), 0, GL_RGBA,
+                                      GL_UNSIGNED_BYTE, chain[l].data());
+                    gl.TexParameterf(GL_TEXTURE_2D, GL_TEXTURE_LOD_BIAS, bias);
+                    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, base));
       }
       case 2: {
         const GLint m = std::array<GLint, 6>{GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD, GL_LINE}[texPick(6)];

@@ -3,6 +3,7 @@
 // formats from GL_UNSIGNED_BYTE or GL_FLOAT client data; the other targets and types warn and
 // record GL_INVALID_OPERATION.
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <cstring>
 
@@ -329,6 +330,47 @@ int paramCount(GLenum pname) {
   return pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_ENV_COLOR ? 4 : 1;
 }
 
+// GL_GENERATE_MIPMAP (teximage.c check_gen_mipmap, st_generate_mipmap): a new base-level image
+// below GL_TEXTURE_MAX_LEVEL redefines the levels under it down to 1x1 (or the max level), each
+// drawn from the one above by util_gen_mipmap's blit: the 8-bit bilinear sample, clamped to the
+// edge, at the destination texel's centre s = (x + 0.5) / w (research/texturing/round3/NOTES.md
+// section 5; not the 2x2 box average).
+void generateMipmaps(TextureObject& t, int level) {
+  if (!t.generateMipmap || level != t.baseLevel || level >= t.maxLevel) return;
+  const TextureImage& base = t.levels[level];
+  if (!base.defined()) return;
+  const int log2Size = std::bit_width(static_cast<unsigned>(std::max(base.width, base.height))) - 1;
+  const int last = std::min({level + log2Size, t.maxLevel, kMaxTextureLevels - 1});
+  for (int l = level + 1; l <= last; ++l) {
+    const TextureImage& src = t.levels[l - 1];
+    TextureImage& dst = t.levels[l];
+    dst.width = std::max(src.width / 2, 1);
+    dst.height = std::max(src.height / 2, 1);
+    dst.border = 0;
+    dst.internalFormat = base.internalFormat;
+    dst.baseFormat = base.baseFormat;
+    dst.rgba.assign(size_t(dst.width) * size_t(dst.height) * 4, 0);
+    if (src.rgba.empty()) continue;
+    auto at = [&](int i, int j) { return &src.rgba[(size_t(j) * size_t(src.width) + size_t(i)) * 4]; };
+    for (int y = 0; y < dst.height; ++y) {
+      const float tc = (static_cast<float>(y) + 0.5f) / static_cast<float>(dst.height);
+      int j0, j1, wt;
+      mesa::linearTexels8(tc, src.height, false, false, j0, j1, wt);
+      for (int x = 0; x < dst.width; ++x) {
+        const float sc = (static_cast<float>(x) + 0.5f) / static_cast<float>(dst.width);
+        int i0, i1, ws;
+        mesa::linearTexels8(sc, src.width, false, false, i0, i1, ws);
+        uint8_t* out = &dst.rgba[(size_t(y) * size_t(dst.width) + size_t(x)) * 4];
+        for (int k = 0; k < 4; ++k) {
+          const int lower = mesa::lerp8(ws, at(i0, j0)[k], at(i1, j0)[k]);
+          const int upper = mesa::lerp8(ws, at(i0, j1)[k], at(i1, j1)[k]);
+          out[k] = static_cast<uint8_t>(mesa::lerp8(wt, lower, upper));
+        }
+      }
+    }
+  }
+}
+
 // glTexImage2D's checks (teximage.c texture_error_check), then the image. `proxy`: only the checks.
 void texImage2D(ContextImpl& c, GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height, GLint border,
                 GLenum format, GLenum type, const void* pixels) {
@@ -374,19 +416,18 @@ void texImage2D(ContextImpl& c, GLenum target, GLint level, GLint internal, GLsi
   img.baseFormat = base;
   img.rgba.clear();
   if (w == 0 || h == 0) return;
-  if (!pixels) return;  // undefined contents, sampled as zeros (TextureImage::rgba)
-  // st strips the border (StripTextureBorder): the inner texels, as if skipped by the unpack state.
-  PixelStore ps = c.arrays.unpack;
-  if (border) {
-    if (ps.rowLength == 0) ps.rowLength = width;
-    ps.skipPixels += 1;
-    ps.skipRows += 1;
+  if (pixels) {  // without data: undefined contents, sampled as zeros (TextureImage::rgba)
+    // st strips the border (StripTextureBorder): the inner texels, as if skipped by the unpack state.
+    PixelStore ps = c.arrays.unpack;
+    if (border) {
+      if (ps.rowLength == 0) ps.rowLength = width;
+      ps.skipPixels += 1;
+      ps.skipRows += 1;
+    }
+    if (unpackAddressable(ps, w, h, format, type)) img.rgba = unpackImage(ps, w, h, format, type, pixels, base);
+    else warnUnimplemented("texture unpack offsets beyond 64 bits (nothing read; the image is zeros)");
   }
-  if (!unpackAddressable(ps, w, h, format, type)) {
-    warnUnimplemented("texture unpack offsets beyond 64 bits (nothing read; the image is zeros)");
-    return;
-  }
-  img.rgba = unpackImage(ps, w, h, format, type, pixels, base);
+  generateMipmaps(*c.textures.unit.bound2D, level);
 }
 
 }  // namespace
@@ -578,6 +619,7 @@ void Context::exec_TexSubImage2D(GLenum target, GLint level, GLint x, GLint y, G
       if (tx < 0 || ty < 0 || tx >= img.width || ty >= img.height) continue;
       std::copy_n(&sub[(size_t(j) * width + i) * 4], 4, &img.rgba[(size_t(ty) * img.width + tx) * 4]);
     }
+  generateMipmaps(*c.textures.unit.bound2D, level);
 }
 
 // --- Parameters and environment ---

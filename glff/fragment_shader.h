@@ -13,12 +13,12 @@ namespace glff {
 
 // `col` holds the interpolated primary RGBA and, with colour sum, the secondary RGB at [4..6];
 // `fogCoord` the interpolated fog coordinate (read only with fog on); `st` unit 0's coordinates
-// divided by q and `minified` its quad's filter choice (read only with texturing on).
+// divided by q and `lod` its quad's level and filter choice (read only with texturing on).
 template <bool Fma>
-inline void shadeFragment(const RasterState& rs, const float* col, float fogCoord, const float* st, bool minified,
+inline void shadeFragment(const RasterState& rs, const float* col, float fogCoord, const float* st, const TexLod& lod,
                           float out[4]) {
   for (int c = 0; c < 4; ++c) out[c] = col[c];
-  if (rs.texture.enabled) textureFragment(rs.texture, st, minified, out);
+  if (rs.texture.enabled) textureFragment(rs.texture, st, lod, out);
   if (rs.colorSum)
     for (int c = 0; c < 3; ++c) out[c] = out[c] + col[4 + c];
   if (rs.fog) {

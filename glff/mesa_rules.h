@@ -335,8 +335,9 @@ inline uint32_t clearDepthZ16(double z) {
 inline uint8_t clearColorUnorm8(float f) { return floatToUnorm8(f); }
 
 
-// --- Texture sampling: llvmpipe's 2D sampler for one level, min = mag filter
-// (research/texturing/RULES.md has each rule's measurement). ---
+// --- Texture sampling: llvmpipe's 2D sampler (research/texturing/RULES.md, round2/NOTES.md and
+// round3/NOTES.md have each rule's measurement). The index rules take `pot`, whether level 0's
+// size on that axis is a power of two: llvmpipe picks the REPEAT formula of every level by it. ---
 
 // lp_build_unsigned_norm_to_float: (float)x * (float)(1.0 / 255.0), not x / 255.
 inline float texelToFloat(uint8_t x) { return static_cast<float>(x) * static_cast<float>(1.0 / 255.0); }
@@ -351,8 +352,8 @@ inline bool powerOfTwo(int n) { return (n & (n - 1)) == 0; }
 
 // The 8-bit sampler's nearest texel on one axis (lp_build_sample_wrap_nearest_int) for GL_REPEAT
 // (`repeat`) or GL_CLAMP_TO_EDGE; the float sampler's GL_CLAMP picks the same texel.
-inline int nearestTexel(float s, int n, bool repeat) {
-  if (repeat && !powerOfTwo(n)) return lanes::Scalar::truncate(fractSafe(s) * static_cast<float>(n));  // itrunc
+inline int nearestTexel(float s, int n, bool repeat, bool pot) {
+  if (repeat && !pot) return lanes::Scalar::truncate(fractSafe(s) * static_cast<float>(n));  // itrunc
   const float u = s * static_cast<float>(n);
   // lp_build_ifloor; cvttps2dq's INT_MIN where the float is out of int's range or NaN.
   const int i = lanes::Scalar::truncate(lanes::Scalar::floorClamped(std::clamp(u, -2147483648.0f, 2147483520.0f)));
@@ -362,14 +363,14 @@ inline int nearestTexel(float s, int n, bool repeat) {
 
 // The 8-bit sampler's linear texels and weight on one axis (lp_build_sample_wrap_linear_int):
 // i0, i1 and w in [0, 255], 8 fraction bits.
-inline void linearTexels8(float s, int n, bool repeat, int& i0, int& i1, int& w) {
+inline void linearTexels8(float s, int n, bool repeat, bool pot, int& i0, int& i1, int& w) {
   // cvtps2dq gives INT_MIN for NaN and out-of-range values; the - 128 wraps as the vector lanes do.
-  const int32_t r = repeat && !powerOfTwo(n) ? iroundEven((fractSafe(s) * static_cast<float>(n)) * 256.0f)
+  const int32_t r = repeat && !pot ? iroundEven((fractSafe(s) * static_cast<float>(n)) * 256.0f)
                                              : iroundEven(s * static_cast<float>(n << 8));
   const int k = static_cast<int32_t>(static_cast<uint32_t>(r) - 128u);
   i0 = k >> 8;
   w = k & 255;
-  if (repeat && powerOfTwo(n)) {
+  if (repeat && pot) {
     i0 &= n - 1;
     i1 = (i0 + 1) & (n - 1);
   } else if (repeat) {
@@ -388,7 +389,7 @@ inline int lerp8(int w, int a, int b) { return (a + ((w * (b - a) + 128) >> 8)) 
 
 // The float sampler's linear texels and weight on one axis (lp_build_sample_wrap_linear); a texel
 // index outside [0, n) under GL_CLAMP reads the border colour.
-inline void linearTexelsFloat(float s, int n, GLenum wrap, int& i0, int& i1, float& w) {
+inline void linearTexelsFloat(float s, int n, GLenum wrap, bool pot, int& i0, int& i1, float& w) {
   const float fn = static_cast<float>(n);
   float u;
   // lp_build_clamp is max then min with x86 semantics (a NaN first operand gives the second).
@@ -397,7 +398,7 @@ inline void linearTexelsFloat(float s, int n, GLenum wrap, int& i0, int& i1, flo
   switch (wrap) {
     case GL_CLAMP: u = minps(maxps(s * fn, 0.0f), fn) - 0.5f; break;
     case GL_REPEAT:
-      u = powerOfTwo(n) ? s * fn - 0.5f
+      u = pot ? s * fn - 0.5f
                         : (s - lanes::Scalar::floorClamped(std::clamp(s, -2147483648.0f, 2147483520.0f))) * fn - 0.5f;
       break;
     default: u = maxps(minps(s * fn, fn) - 0.5f, 0.0f); break;  // GL_CLAMP_TO_EDGE
@@ -406,7 +407,7 @@ inline void linearTexelsFloat(float s, int n, GLenum wrap, int& i0, int& i1, flo
   i0 = lanes::Scalar::truncate(f);
   w = u - f;
   if (wrap == GL_REPEAT) {
-    if (powerOfTwo(n)) {
+    if (pot) {
       i1 = (i0 + 1) & (n - 1);
       i0 &= n - 1;
     } else {
@@ -419,6 +420,30 @@ inline void linearTexelsFloat(float s, int n, GLenum wrap, int& i0, int& i1, flo
     i1 = std::min(i0 + 1, n - 1);
   }
 }
+
+// util_quantize_lod_bias: a texture's or a unit's GL_TEXTURE_LOD_BIAS as st hands it on, clamped
+// to [-16, 16] and rounded (half away from zero) to 1/256.
+inline float quantizeLodBias(float b) {
+  return std::round(clampLikeMesa(b, -16.0f, 16.0f) * 256.0f) / 256.0f;
+}
+
+// lp_build_fast_log2: the exponent field minus 128 plus the mantissa as a float in [1, 2), an
+// approximation exact at powers of two (brilinear filtering is off by default).
+inline float fastLog2(float x) {
+  const uint32_t b = std::bit_cast<uint32_t>(x);
+  const float m = std::bit_cast<float>((b & 0x007fffffu) | 0x3f800000u);
+  return static_cast<float>(static_cast<int>((b >> 23) & 0xffu) - 128) + m;
+}
+
+// lp_build_ilog2_sqrt: log2(sqrt(x)) from the exponent e of x alone, (e + 1) >> 1 (so 2 <= x < 8
+// gives 1): the level offset of the fast path (no bias, no LOD clamps, a nearest mip filter or none).
+inline int ilog2Sqrt(float x) {
+  return (static_cast<int>((std::bit_cast<uint32_t>(x) >> 23) & 0xffu) - 126) >> 1;
+}
+
+// The 8-bit sampler's weight between two mip levels (lp_build_sample_mipmap, AoS): fptosi of
+// fpart * 256, fpart in [0, 1).
+inline int mipWeight8(float f) { return std::max(0, lanes::Scalar::truncate(f * 256.0f)); }
 }  // namespace glff::mesa
 
 namespace glff::mesa {

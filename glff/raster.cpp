@@ -329,7 +329,7 @@ template <bool Fma>
       }
       const float fogCoord = rs.fog ? fogPlane.at<Fma>(fx, fy) * rw : 0.0f;
       float st[2] = {};
-      bool minified = false;
+      TexLod lod;
       if (rs.texture.enabled) {
         // s/q and t/q at another pixel of the quad, as the fragment program computes them there.
         auto coords = [&](float px, float py, float out[2]) {
@@ -341,17 +341,9 @@ template <bool Fma>
         const float stq[3] = {texPlanes[0].at<Fma>(fx, fy) * rw, texPlanes[1].at<Fma>(fx, fy) * rw,
                               texPlanes[2].at<Fma>(fx, fy) * rw};  // rw: this pixel's, computed above
         divideByQ(stq, st);
-        if (rs.texture.lodSelect) {
-          // The pixel's 2x2 quad, at even coordinates from the top row (lp_rast's quads).
-          const float qx = static_cast<float>(x & ~1), qy = static_cast<float>(py & ~1);
-          float tl[2], tr[2], bl[2];
-          coords(qx, qy, tl);
-          coords(qx + 1, qy, tr);
-          coords(qx, qy + 1, bl);
-          minified = lodMinified(rs.texture, tl, tr, bl);
-        }
+        lod = pixelLod(rs.texture, x, py, coords);
       }
-      shadeFragment<Fma>(rs, col, fogCoord, st, minified, f.color);
+      shadeFragment<Fma>(rs, col, fogCoord, st, lod, f.color);
       writeFragment(rs, f);
     }
   }

@@ -17,9 +17,10 @@ struct LinePlane {
   float at(float px, float py) const { return mesa::fmuladd(dady, py, mesa::fmuladd(dadx, px, a0)); }
 };
 
-// `stq`: unit 0's interpolated s, t, q. Points and lines sample with the magnification filter (the
-// quad's minification choice is not implemented for them).
-void shadeAndWrite(const RasterState& rs, int px, int py, float z, const float* color, float fogCoord, const float* stq) {
+// `stq(px, py, out)`: unit 0's interpolated s, t, q at any pixel (the quad's helper pixels too,
+// which choose its texture level as in triangles).
+template <class Stq>
+void shadeAndWrite(const RasterState& rs, int px, int py, float z, const float* color, float fogCoord, Stq stq) {
   if (px < rs.x0 || px >= rs.x1 || py < rs.y0 || py >= rs.y1) return;
   if (rs.stippleLinesAndPoints && !rs.stippleKeeps(px, py)) return;
   Fragment f;
@@ -27,9 +28,18 @@ void shadeAndWrite(const RasterState& rs, int px, int py, float z, const float* 
   f.y = py;
   f.z = z;
   float st[2] = {};
-  if (rs.texture.enabled) divideByQ(stq, st);
-  if (mesa::hostHasFma()) shadeFragment<true>(rs, color, fogCoord, st, false, f.color);
-  else shadeFragment<false>(rs, color, fogCoord, st, false, f.color);
+  TexLod lod;
+  if (rs.texture.enabled) {
+    auto coords = [&](float x, float y, float out[2]) {
+      float v[3];
+      stq(x, y, v);
+      divideByQ(v, out);
+    };
+    coords(static_cast<float>(px), static_cast<float>(py), st);
+    lod = pixelLod(rs.texture, px, py, coords);
+  }
+  if (mesa::hostHasFma()) shadeFragment<true>(rs, color, fogCoord, st, lod, f.color);
+  else shadeFragment<false>(rs, color, fogCoord, st, lod, f.color);
   writeFragment(rs, f);
 }
 
@@ -45,7 +55,6 @@ inline float frac(float v) { return v - std::floor(v); }
 
 void rasterPoint(const RasterState& rs, const ClipVertex& v) {
   mesa::DenormalMode::set(true);
-  if (rs.texture.lodSelect) warnUnimplemented("textured points and lines with two filters (sampled with the magnification filter)");
   if (!std::isfinite(v.win[0]) || !std::isfinite(v.win[1])) return;
   float size = rs.pointSize;
   size = mesa::clampLikeMesa(size, 0.0f, 255.0f);  // st's CLAMP to [MinSize, MaxSize]: NaN gives 0
@@ -77,15 +86,17 @@ void rasterPoint(const RasterState& rs, const ClipVertex& v) {
   if (!rs.flat && !rs.constantColor)
     for (float& c : color) c = (c * v.win[3]) * rw;
   const float fogCoord = (v.fog * v.win[3]) * rw;
+  // Texture coordinates are constant over the point: every quad is magnified unless the LOD
+  // clamps say otherwise.
   const float stq[3] = {(v.tex[0] * v.win[3]) * rw, (v.tex[1] * v.win[3]) * rw, (v.tex[3] * v.win[3]) * rw};
+  auto pointStq = [&](float, float, float out[3]) { std::copy(stq, stq + 3, out); };
   for (int py = std::max(y0, rs.y0); py < std::min(y0 + iw, rs.y1); ++py)
     for (int px = std::max(x0, rs.x0); px < std::min(x0 + iw, rs.x1); ++px)
-      shadeAndWrite(rs, px, py, v.win[2], color, fogCoord, stq);
+      shadeAndWrite(rs, px, py, v.win[2], color, fogCoord, pointStq);
 }
 
 void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v2) {
   mesa::DenormalMode::set(true);
-  if (rs.texture.lodSelect) warnUnimplemented("textured points and lines with two filters (sampled with the magnification filter)");
   const float x1 = v1.win[0], y1 = v1.win[1], x2 = v2.win[0], y2 = v2.win[1];
   if (!std::isfinite(x1) || !std::isfinite(y1) || !std::isfinite(x2) || !std::isfinite(y2)) return;
   float dx = x1 - x2, dy = y1 - y2;
@@ -225,9 +236,10 @@ void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v
         for (int ch = 0; ch < channels; ++ch) col[ch] = colorPlanes[ch].at(fx, fy) * rw;
       }
       const float fogCoord = rs.fog ? fogPlane.at(fx, fy) * rw : 0.0f;
-      float stq[3] = {};
-      if (rs.texture.enabled)
-        for (int k = 0; k < 3; ++k) stq[k] = texPlanes[k].at(fx, fy) * rw;
+      auto stq = [&](float x, float y, float out[3]) {
+        const float r = 1.0f / wPlane.at(x, y);
+        for (int k = 0; k < 3; ++k) out[k] = texPlanes[k].at(x, y) * r;
+      };
       shadeAndWrite(rs, px, py, zPlane.at(fx, fy), col, fogCoord, stq);
     }
   }

@@ -69,15 +69,36 @@ struct TextureState {
   TextureState();
 };
 
+// The level choice of one 2x2 quad (lp_build_lod_selector, lp_build_nearest_mip_level,
+// lp_build_linear_mip_levels). Without mipmaps and with one filter: the base level, magnified.
+struct TexLod {
+  bool minified = false;  // the minification filter (and the mip filter) applies
+  int level0 = 0, level1 = 0;  // the levels sampled, as level numbers
+  float f = 0;                 // the weight of level1 (GL_*_MIPMAP_LINEAR)
+  // The float sampler runs two horizontally adjacent quads as one 8-wide vector: whether one or
+  // both of them are minified (the paired-quad rule, research/texturing/round2/NOTES.md section 5).
+  bool pairAny = false, pairAll = false;
+};
+
 // What a draw reads of unit 0 (validate.cpp): the 2D texture when GL_TEXTURE_2D is the unit's
-// highest enabled target and the texture can be sampled, with the filter and environment.
+// highest enabled target and the texture can be sampled, with the filters and environment, as
+// st_convert_sampler and llvmpipe's sampler key derive them (research/texturing/round3/NOTES.md).
 struct TextureDraw {
   bool enabled = false;        // the fragment program samples unit 0
-  const TextureImage* image = nullptr;  // level 0 (the base level)
+  const TextureImage* image = nullptr;  // the base level (the environment's base format, rho's size)
+  std::array<const TextureImage*, kMaxTextureLevels> levels{};  // by level number, first to last
+  int first = 0, last = 0;     // the view's levels: GL_TEXTURE_BASE_LEVEL to the last one sampled
   GLenum filter = GL_NEAREST;  // the magnification filter, GL_NEAREST or GL_LINEAR
-  // The minification filter differs (both without mipmaps): each 2x2 quad chooses (lodMinified).
+  GLenum minFilter = GL_NEAREST;  // the minification filter's image part, GL_NEAREST or GL_LINEAR
+  GLenum mipFilter = GL_NONE;     // its mip part: GL_NEAREST, GL_LINEAR or GL_NONE
+  // Each 2x2 quad chooses a level and a filter (quadLod): mipmaps, or two filters.
   bool lodSelect = false;
-  GLenum minFilter = GL_NEAREST;
+  // The sampler key's LOD state (lp_sampler_static_sampler_state): the quantised biases' sum,
+  // GL_TEXTURE_MIN_LOD (at least 0) and GL_TEXTURE_MAX_LOD, and which of them apply.
+  float lodBias = 0, minLod = 0, maxLod = 1000;
+  bool minMaxLodEqual = false, applyMinLod = false, applyMaxLod = false;
+  bool aos = true;             // the 8-bit sampler (GL_REPEAT or GL_CLAMP_TO_EDGE on both axes)
+  bool potS = true, potT = true;  // level 0's sizes are powers of two (the REPEAT formula of every level)
   GLenum wrapS = GL_REPEAT, wrapT = GL_REPEAT;
   float borderColor[4] = {};   // clamped to [0, 1], swizzled by the base format as the sampler sees it
   GLenum envMode = GL_MODULATE;

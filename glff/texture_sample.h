@@ -23,40 +23,45 @@ inline const uint8_t* texel(const TextureImage& img, int i, int j) {
   return &img.rgba[(static_cast<size_t>(j) * static_cast<size_t>(img.width) + static_cast<size_t>(i)) * 4];
 }
 
-// The 8-bit sampler (lp_build_sample_aos): GL_REPEAT and GL_CLAMP_TO_EDGE on both axes.
-inline void sample8(const TextureDraw& td, GLenum filter, float s, float t, float out[4]) {
-  const TextureImage& img = *td.image;
+// The 8-bit sampler (lp_build_sample_aos) on one level: GL_REPEAT and GL_CLAMP_TO_EDGE on both axes.
+inline void sample8(const TextureDraw& td, const TextureImage& img, GLenum filter, float s, float t, uint8_t out[4]) {
   const bool rs = td.wrapS == GL_REPEAT, rt = td.wrapT == GL_REPEAT;
   if (filter == GL_NEAREST) {
-    const uint8_t* p = texel(img, mesa::nearestTexel(s, img.width, rs), mesa::nearestTexel(t, img.height, rt));
-    for (int c = 0; c < 4; ++c) out[c] = mesa::texelToFloat(p[c]);
+    const uint8_t* p = texel(img, mesa::nearestTexel(s, img.width, rs, td.potS), mesa::nearestTexel(t, img.height, rt, td.potT));
+    std::copy(p, p + 4, out);
     return;
   }
   int i0, i1, ws, j0, j1, wt;
-  mesa::linearTexels8(s, img.width, rs, i0, i1, ws);
-  mesa::linearTexels8(t, img.height, rt, j0, j1, wt);
+  mesa::linearTexels8(s, img.width, rs, td.potS, i0, i1, ws);
+  mesa::linearTexels8(t, img.height, rt, td.potT, j0, j1, wt);
   const uint8_t *a = texel(img, i0, j0), *b = texel(img, i1, j0), *cc = texel(img, i0, j1), *d = texel(img, i1, j1);
   for (int c = 0; c < 4; ++c) {
     const int lower = mesa::lerp8(ws, a[c], b[c]), upper = mesa::lerp8(ws, cc[c], d[c]);
-    out[c] = mesa::texelToFloat(static_cast<uint8_t>(mesa::lerp8(wt, lower, upper)));
+    out[c] = static_cast<uint8_t>(mesa::lerp8(wt, lower, upper));
   }
 }
 
-// The float sampler (lp_build_sample_general), which GL_CLAMP on either axis selects.
-inline void sampleFloat(const TextureDraw& td, GLenum filter, float s, float t, float out[4]) {
-  const TextureImage& img = *td.image;
-  if (filter == GL_NEAREST) {
+// The float sampler (lp_build_sample_general) on one level, which GL_CLAMP on either axis selects.
+// `binary`: the linear filter with each weight made 0 or 1 (frac > 0.5), which the paired-quad rule
+// gives a quad that wants the nearest filter when its partner wants the linear one.
+inline void sampleFloat(const TextureDraw& td, const TextureImage& img, GLenum filter, bool binary, float s, float t,
+                        float out[4]) {
+  if (filter == GL_NEAREST && !binary) {
     // GL_CLAMP's nearest texel is GL_CLAMP_TO_EDGE's (lp_build_sample_wrap_nearest).
-    const int i = mesa::nearestTexel(s, img.width, td.wrapS == GL_REPEAT);
-    const int j = mesa::nearestTexel(t, img.height, td.wrapT == GL_REPEAT);
+    const int i = mesa::nearestTexel(s, img.width, td.wrapS == GL_REPEAT, td.potS);
+    const int j = mesa::nearestTexel(t, img.height, td.wrapT == GL_REPEAT, td.potT);
     const uint8_t* p = texel(img, i, j);
     for (int c = 0; c < 4; ++c) out[c] = mesa::texelToFloat(p[c]);
     return;
   }
   int i0, i1, j0, j1;
   float ws, wt;
-  mesa::linearTexelsFloat(s, img.width, td.wrapS, i0, i1, ws);
-  mesa::linearTexelsFloat(t, img.height, td.wrapT, j0, j1, wt);
+  mesa::linearTexelsFloat(s, img.width, td.wrapS, td.potS, i0, i1, ws);
+  mesa::linearTexelsFloat(t, img.height, td.wrapT, td.potT, j0, j1, wt);
+  if (binary) {  // lp_build_sample_image_linear's "whack filter weights"
+    ws = ws > 0.5f ? 1.0f : 0.0f;
+    wt = wt > 0.5f ? 1.0f : 0.0f;
+  }
   // A texel outside the image under GL_CLAMP is the border colour (lp_build_sample_texel_soa).
   auto fetch = [&](int i, int j, float v[4]) {
     if (i < 0 || i >= img.width || j < 0 || j >= img.height) {
@@ -79,9 +84,61 @@ inline void sampleFloat(const TextureDraw& td, GLenum filter, float s, float t, 
   }
 }
 
-inline void sample(const TextureDraw& td, GLenum filter, float s, float t, float out[4]) {
-  if (td.wrapS == GL_CLAMP || td.wrapT == GL_CLAMP) sampleFloat(td, filter, s, t, out);
-  else sample8(td, filter, s, t, out);
+// The two levels of a GL_*_MIPMAP_LINEAR sample blended in floats (SoA lp_build_sample_mipmap).
+inline void blendLevels(float f, const float upper[4], float out[4]) {
+  for (int c = 0; c < 4; ++c) out[c] = mesa::fmuladd(f, upper[c] - out[c], out[c]);
+}
+
+// One texel by the quad's level choice: the 8-bit sampler with its 8-bit blend of two levels, or
+// the float sampler with the paired-quad rule where the two filters differ (round3/NOTES.md
+// section 1, "min != mag").
+inline void sample(const TextureDraw& td, const TexLod& q, float s, float t, float out[4]) {
+  const TextureImage& img0 = *td.levels[q.level0];
+  const bool sameFilter = td.minFilter == td.filter;
+  if (td.aos) {
+    const bool minify = sameFilter || q.minified;
+    const GLenum filter = minify ? td.minFilter : td.filter;
+    uint8_t c[4];
+    sample8(td, img0, filter, s, t, c);
+    if (minify && td.mipFilter == GL_LINEAR) {
+      const int w = mesa::mipWeight8(q.f);
+      if (w > 0) {
+        uint8_t c1[4];
+        sample8(td, *td.levels[q.level1], filter, s, t, c1);
+        for (int k = 0; k < 4; ++k) c[k] = static_cast<uint8_t>(mesa::lerp8(w, c[k], c1[k]));
+      }
+    }
+    for (int k = 0; k < 4; ++k) out[k] = mesa::texelToFloat(c[k]);
+    return;
+  }
+  const TextureImage& img1 = *td.levels[q.level1];
+  float upper[4];
+  if (sameFilter) {
+    sampleFloat(td, img0, td.minFilter, false, s, t, out);
+    if (td.mipFilter == GL_LINEAR) {
+      sampleFloat(td, img1, td.minFilter, false, s, t, upper);
+      blendLevels(q.f, upper, out);
+    }
+    return;
+  }
+  // The quads of the pixel's 8-wide vector that want the linear filter decide for both: if one
+  // does, all 8 pixels run the linear filter, the others with 0/1 weights (lp_build_sample_mipmap_both).
+  const bool minLinear = td.minFilter == GL_LINEAR;
+  const bool wantsLinear = minLinear ? q.minified : !q.minified;
+  const bool vectorLinear = minLinear ? q.pairAny : !q.pairAll;
+  if (vectorLinear) {
+    sampleFloat(td, img0, GL_LINEAR, !wantsLinear, s, t, out);
+    if (td.mipFilter == GL_LINEAR && q.pairAny) {
+      sampleFloat(td, img1, GL_LINEAR, !wantsLinear, s, t, upper);
+      blendLevels(q.f, upper, out);
+    }
+  } else {
+    sampleFloat(td, img0, GL_NEAREST, false, s, t, out);
+    if (!minLinear && td.mipFilter == GL_LINEAR) {
+      sampleFloat(td, img1, GL_NEAREST, false, s, t, upper);
+      blendLevels(q.f, upper, out);
+    }
+  }
 }
 
 // The texture environment (texenv.c calculate_derived_texenv, ff_fragment_shader.cpp emit_combine):
@@ -127,23 +184,86 @@ inline void environment(const TextureDraw& td, const float tex[4], float col[4])
 
 }  // namespace texsample
 
-// Whether a 2x2 quad is minified (lp_build_lod_selector with llvmpipe's defaults: no rho
-// approximation, no log2 on this path): from the divided coordinates of its top-left, top-right and
-// bottom-left pixels, rho^2 = max((W dsdx)^2 + (H dtdx)^2, (W dsdy)^2 + (H dtdy)^2) > 1, strictly.
-inline bool lodMinified(const TextureDraw& td, const float tl[2], const float tr[2], const float bl[2]) {
+// The level choice of a 2x2 quad from the divided coordinates of its top-left, top-right and
+// bottom-left pixels (lp_build_rho without the rho approximation, lp_build_lod_selector): rho^2 =
+// max((W dsdx)^2 + (H dtdx)^2, (W dsdy)^2 + (H dtdy)^2) with the base level's size, then either the
+// fast path (no bias or LOD clamps, mip filter nearest or none: ilog2 of sqrt(rho^2), minified when
+// rho^2 > 1) or lod = fast_log2(rho^2) / 2, biased and clamped, minified when lod > 0.
+inline TexLod quadLod(const TextureDraw& td, const float tl[2], const float tr[2], const float bl[2]) {
   const float w = static_cast<float>(td.image->width), h = static_cast<float>(td.image->height);
   const float sx = w * (tr[0] - tl[0]), tx = h * (tr[1] - tl[1]);
   const float sy = w * (bl[0] - tl[0]), ty = h * (bl[1] - tl[1]);
   const float rx = sx * sx + tx * tx, ry = sy * sy + ty * ty;
-  return std::max(rx, ry) > 1.0f;
+  const float rho2 = std::max(rx, ry);
+  TexLod q;
+  q.level0 = q.level1 = td.first;
+  float lod;
+  if (td.minMaxLodEqual) {
+    lod = td.minLod;  // no log2, no bias
+  } else {
+    if (td.lodBias == 0.0f && !td.applyMinLod && !td.applyMaxLod && td.mipFilter != GL_LINEAR) {
+      q.minified = rho2 > 1.0f;
+      if (td.mipFilter == GL_NEAREST)
+        q.level0 = q.level1 = std::clamp(mesa::ilog2Sqrt(rho2) + td.first, td.first, td.last);
+      return q;
+    }
+    lod = mesa::fastLog2(rho2) * 0.5f;
+    if (td.lodBias != 0.0f) lod = lod + td.lodBias;
+    if (td.applyMaxLod) lod = std::min(lod, td.maxLod);
+    if (td.applyMinLod) lod = std::max(lod, td.minLod);
+  }
+  q.minified = lod > 0.0f;
+  if (td.mipFilter == GL_LINEAR) {
+    // lp_build_ifloor_fract, then lp_build_linear_mip_levels: one level, weight 0, at either end.
+    const float fl = std::floor(lod);
+    const int l0 = lanes::Scalar::truncate(fl) + td.first;
+    if (l0 < td.first) return q;
+    if (l0 >= td.last) {
+      q.level0 = q.level1 = td.last;
+      return q;
+    }
+    q.level0 = l0;
+    q.level1 = l0 + 1;
+    q.f = lod - fl;
+  } else if (td.mipFilter == GL_NEAREST) {
+    q.level0 = q.level1 = std::clamp(mesa::iroundEven(lod) + td.first, td.first, td.last);  // lp_build_iround
+  }
+  return q;
+}
+
+// The level choice of pixel (x, y)'s quad (even coordinates, gallium rows), and for the float
+// sampler with two filters whether the quads of its 8-wide vector are minified. `coords(px, py, st)`
+// gives the divided coordinates at any pixel, helper pixels outside the primitive included, as
+// llvmpipe's fragment shader computes them for the whole quad.
+template <class Coords>
+inline TexLod pixelLod(const TextureDraw& td, int x, int y, Coords coords) {
+  TexLod q;
+  q.level0 = q.level1 = td.first;
+  if (!td.lodSelect) return q;
+  auto quad = [&](int qx, int qy) {
+    float tl[2], tr[2], bl[2];
+    coords(static_cast<float>(qx), static_cast<float>(qy), tl);
+    coords(static_cast<float>(qx + 1), static_cast<float>(qy), tr);
+    coords(static_cast<float>(qx), static_cast<float>(qy + 1), bl);
+    return quadLod(td, tl, tr, bl);
+  };
+  const int qx = x & ~1, qy = y & ~1;
+  q = quad(qx, qy);
+  q.pairAny = q.pairAll = q.minified;
+  if (!td.aos && td.minFilter != td.filter) {
+    const TexLod other = quad(qx ^ 2, qy);  // the vector's other quad, at x & ~3 or x & ~3 + 2
+    q.pairAny = q.minified || other.minified;
+    q.pairAll = q.minified && other.minified;
+  }
+  return q;
 }
 
 // Unit 0 on one fragment: `st` are the interpolated coordinates already divided by q (s * (1 / q):
-// nir_lower_tex lower_txp); `col` the primary colour in, the textured colour out. `minified`
-// chooses the minification filter where the two filters differ.
-inline void textureFragment(const TextureDraw& td, const float st[2], bool minified, float col[4]) {
+// nir_lower_tex lower_txp); `col` the primary colour in, the textured colour out; `q` the quad's
+// level choice.
+inline void textureFragment(const TextureDraw& td, const float st[2], const TexLod& q, float col[4]) {
   float tex[4];
-  texsample::sample(td, td.lodSelect && minified ? td.minFilter : td.filter, st[0], st[1], tex);
+  texsample::sample(td, q, st[0], st[1], tex);
   texsample::environment(td, tex, col);
 }
 

@@ -1,6 +1,7 @@
 #include "validate.h"
 
 #include <algorithm>
+#include <bit>
 #include <cstring>
 
 #include <sstream>
@@ -133,19 +134,40 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
   tm.analyse();
   out.texMatrix = tm.type != MatrixType::Identity;
   std::memcpy(out.texMatrixM, tm.m, sizeof out.texMatrixM);
-  td.image = &t.levels[t.baseLevel];
+  // The sampler view and state (st_sampler_view.c, st_convert_sampler, lp_sampler_static_*):
+  // levels from the base level to _MaxLevel, the filters split into image and mip parts, the LOD
+  // state. research/texturing/round3/NOTES.md measured each rule.
+  const TextureImage& base = t.levels[t.baseLevel];
+  td.image = &base;
+  td.first = t.baseLevel;
+  const int log2Size = std::bit_width(static_cast<unsigned>(std::max(base.width, base.height))) - 1;
+  td.last = std::min({t.maxLevel, td.first + log2Size, kMaxTextureLevels - 1});
+  for (int l = td.first; l <= td.last; ++l) td.levels[l] = &t.levels[l];
   td.filter = t.magFilter;
   td.wrapS = t.wrapS;
   td.wrapT = t.wrapT;
-  const bool mipmapped = t.minFilter != GL_NEAREST && t.minFilter != GL_LINEAR;
-  if (mipmapped) {
-    warnUnimplemented("mipmapped minification filters (sampled from the base level with the magnification filter)");
-  } else if (t.minFilter != t.magFilter) {
-    if (td.wrapS == GL_CLAMP || td.wrapT == GL_CLAMP)
-      warnUnimplemented("GL_CLAMP with a minification filter other than the magnification filter (llvmpipe's paired-quad rule)");
-    td.lodSelect = true;
-    td.minFilter = t.minFilter;
+  td.aos = td.wrapS != GL_CLAMP && td.wrapT != GL_CLAMP;  // GL_CLAMP on an axis: the float sampler
+  // The resource's level-0 size is the base level's times 2^base: a power of two where that is.
+  td.potS = mesa::powerOfTwo(base.width);
+  td.potT = mesa::powerOfTwo(base.height);
+  switch (t.minFilter) {
+    case GL_NEAREST_MIPMAP_NEAREST: td.minFilter = GL_NEAREST, td.mipFilter = GL_NEAREST; break;
+    case GL_LINEAR_MIPMAP_NEAREST: td.minFilter = GL_LINEAR, td.mipFilter = GL_NEAREST; break;
+    case GL_NEAREST_MIPMAP_LINEAR: td.minFilter = GL_NEAREST, td.mipFilter = GL_LINEAR; break;
+    case GL_LINEAR_MIPMAP_LINEAR: td.minFilter = GL_LINEAR, td.mipFilter = GL_LINEAR; break;
+    default: td.minFilter = t.minFilter, td.mipFilter = GL_NONE; break;
   }
+  td.lodBias = mesa::quantizeLodBias(t.lodBias) + mesa::quantizeLodBias(ctx.textures.unit.lodBias);
+  td.minLod = t.minLod > 0.0f ? t.minLod : 0.0f;  // MAX2(min_lod, 0)
+  td.maxLod = t.maxLod;
+  if (td.mipFilter != GL_NONE || td.minFilter != td.filter) {
+    td.minMaxLodEqual = td.minLod == td.maxLod;
+    td.applyMinLod = !td.minMaxLodEqual && td.minLod > 0.0f;
+    td.applyMaxLod = !td.minMaxLodEqual && td.maxLod < 14.0f;  // PIPE_MAX_TEXTURE_LEVELS - 1
+  }
+  // lp_build_sample_soa_code: a view of level 0 alone samples without the mip filter.
+  if (td.last == 0 && td.maxLod > 0.0f) td.mipFilter = GL_NONE;
+  td.lodSelect = td.mipFilter != GL_NONE || td.minFilter != td.filter;
   if (!oneOf(td.wrapS, {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE}) || !oneOf(td.wrapT, {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE}))
     warnUnimplemented("GL_CLAMP_TO_BORDER and GL_MIRRORED_REPEAT (sampled as GL_CLAMP_TO_EDGE)");
   // The border colour as the sampler sees it: clamped, then swizzled like a texel of the base

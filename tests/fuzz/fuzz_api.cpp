@@ -156,13 +156,37 @@ class Input {
 struct Gl {
   Context& ctx;
   glff::scene::testing::Recorder* rec = nullptr;
+  // A draw of lines, or of polygons while a polygon mode is GL_LINE, was asked for. Mesa's line
+  // setup extrapolates 1/w half a pixel past the ends, and on a short line whose w changes by a large
+  // factor (one pointing into the screen) that crosses 0: NaN colours, in llvmpipe as in glff
+  // (docs/robustness.md, run 11). A float buffer may then hold NaN from finite input.
+  bool linesDrawn = false;
+  template <class... A>
+  void noteDraw(std::string_view name, A... a) {
+    if constexpr (sizeof...(A) > 0) noteMode(name, a...);
+  }
+  template <class M, class... A>
+  void noteMode(std::string_view name, M mode, A...) {
+    if constexpr (std::is_integral_v<M>) {
+      if (name != "Begin" && name != "DrawArrays" && name != "DrawElements" && name != "DrawRangeElements" &&
+          name != "MultiDrawArrays" && name != "MultiDrawElements")
+        return;
+      const glff::Polygon& p = ctx.impl().polygon;
+      const bool polygon = mode >= GL_TRIANGLES && mode <= GL_POLYGON;
+      linesDrawn |= (mode >= GL_LINES && mode <= GL_LINE_STRIP) ||
+                    (polygon && (p.modeFront == GL_LINE || p.modeBack == GL_LINE));
+    }
+  }
 #define GLFF_ENTRY(ret, name, params, args) \
   ret name params {                         \
     if (rec) rec->name args;                \
+    noteDraw(#name GLFF_SPLICE args);       \
     return ctx.name args;                   \
   }
+#define GLFF_SPLICE(...) __VA_OPT__(, ) __VA_ARGS__
 #include <glff/gl_entry_points.def>
 #undef GLFF_ENTRY
+#undef GLFF_SPLICE
 };
 
 // Generated arguments for any entry point, by parameter type. Pointers are always null here: the
@@ -301,7 +325,7 @@ class Fuzzer {
 
   // Values the sequence asked for that Mesa, too, carries into a float colour buffer: a non-finite
   // clear colour, blending (additive blends overflow), matrices or arrays whose products can
-  // overflow or underflow w (the perspective divide then gives 0 * inf).
+  // overflow or underflow w (the perspective divide then gives 0 * inf), lines (Gl::linesDrawn).
   void checkTaint() {
     if (tainted_ || !in_.strict || in_.wild) {
       tainted_ = true;
@@ -314,6 +338,7 @@ class Fuzzer {
       return false;
     };
     const glff::ContextImpl& c = impl();
+    tainted_ |= gl_.linesDrawn;
     for (float v : c.clearColor) tainted_ |= !std::isfinite(v);
     for (const auto& f : c.attribStack) tainted_ |= f.colorOps.blend;
     tainted_ |= c.colorOps.blend || wildMatrix(c.modelview) || wildMatrix(c.projection);
@@ -700,7 +725,12 @@ class Fuzzer {
         uint32_t x = in_.u32();
         for (uint8_t& b : data) b = static_cast<uint8_t>((x = x * 1664525u + 1013904223u) >> 24);
         const void* pixels = fits && in_.byte() % 8 ? data.data() : nullptr;
-        if (sub) gl.TexSubImage2D(target, level, in_.small(6) - 1, in_.small(6) - 1, w, h, format, type, pixels);
+        // Arguments that read input go through locals (or CALL's braces): GCC evaluates function
+        // arguments right to left, clang left to right, and both builds must replay the same calls.
+        if (sub) {
+          const GLint xoff = in_.small(6) - 1, yoff = in_.small(6) - 1;
+          gl.TexSubImage2D(target, level, xoff, yoff, w, h, format, type, pixels);
+        }
         else gl.TexImage2D(target, level, internal, w, h, border, format, type, pixels);
         break;
       }
@@ -720,7 +750,10 @@ class Fuzzer {
       case 3: {
         GLfloat fv[4];
         if (in_.byte() % 2) CALL(TexEnvi, GLenum(GL_TEXTURE_ENV), GLenum(GL_TEXTURE_ENV_MODE), GLint(in_.e(kEnvModes)));
-        else gl.TexEnvfv(GL_TEXTURE_ENV, in_.byte() % 4 ? GLenum(GL_TEXTURE_ENV_COLOR) : in_.anyEnum(), vec(fv));
+        else {
+          const GLenum pname = in_.byte() % 4 ? GLenum(GL_TEXTURE_ENV_COLOR) : in_.anyEnum();
+          gl.TexEnvfv(GL_TEXTURE_ENV, pname, vec(fv));
+        }
         break;
       }
       case 4: {
@@ -751,7 +784,9 @@ class Fuzzer {
         GLint iv[4] = {};
         GLfloat fv[4] = {};
         gl.GetTexParameteriv(GL_TEXTURE_2D, in_.e(kParams), iv);
-        gl.GetTexLevelParameteriv(GL_TEXTURE_2D, in_.small(3), in_.byte() % 2 ? GLenum(GL_TEXTURE_WIDTH) : in_.anyEnum(), iv);
+        const GLint level = in_.small(3);
+        const GLenum pname = in_.byte() % 2 ? GLenum(GL_TEXTURE_WIDTH) : in_.anyEnum();
+        gl.GetTexLevelParameteriv(GL_TEXTURE_2D, level, pname, iv);
         gl.GetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, fv);
         break;
       }
@@ -763,7 +798,11 @@ class Fuzzer {
         GLdouble dv[4];
         switch (in_.byte() % 6) {
           case 0: CALL(TexGeni, coord, GLenum(GL_TEXTURE_GEN_MODE), GLint(in_.e(kGenModes))); break;
-          case 1: gl.TexGenfv(coord, in_.e(kGenParams), vec(fv)); break;
+          case 1: {
+            const GLenum pname = in_.e(kGenParams);
+            gl.TexGenfv(coord, pname, vec(fv));
+            break;
+          }
           case 2: {
             for (GLdouble& d : dv) d = in_.f();
             gl.TexGendv(coord, in_.e(kGenParams), dv);

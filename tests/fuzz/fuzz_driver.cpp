@@ -68,6 +68,9 @@ int main(int argc, char** argv) {
       corpus.push_back(readFile(argv[i]));
     }
   }
+  // The seed files as they are first: a committed corpus entry (a past finding) is replayed
+  // exactly, and `fuzz_driver 0 1 [--bytes] FILE` runs one input alone.
+  for (const std::string& s : corpus) LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(s.data()), s.size());
   if (corpus.empty()) corpus.emplace_back();
   std::mt19937_64 rng(seed);
   auto rnd = [&](size_t n) { return n ? static_cast<size_t>(rng() % n) : 0; };
@@ -96,6 +99,6 @@ int main(int argc, char** argv) {
     LLVMFuzzerTestOneInput(reinterpret_cast<const uint8_t*>(s.data()), s.size());
     if (rnd(50) == 0 && corpus.size() < 2000) corpus.push_back(s);
   }
-  std::printf("fuzz_driver: %ld inputs, seed %u, no crash\n", iterations, seed);
+  std::printf("fuzz_driver: %zu seed files and %ld inputs, seed %u, no crash\n", corpus.size(), iterations, seed);
   return 0;
 }
