@@ -104,11 +104,11 @@ void Context::exec_PushAttrib(GLbitfield mask) {
   if (stack.size() >= kMaxAttribDepth) return c.setError(GL_STACK_OVERFLOW);
   // The current values and the materials are saved after vbo has copied its format to them.
   if (mask & (GL_CURRENT_BIT | GL_LIGHTING_BIT)) c.flushCurrent();
-  if (mask & GL_TEXTURE_BIT) warnUnimplemented("glPushAttrib(GL_TEXTURE_BIT): texture bindings, parameters and environment are not saved");
   stack.push_back(AttribFrame{mask, c.popAttribState, c.current, enablesOf(c), c.lighting, c.matrixMode, c.lighting.normalize,
                               c.lighting.rescaleNormal, c.polygon, c.depth, c.colorOps, c.clearColor, c.dither,
                               c.viewport, c.scissor, c.pointSize, c.lineWidth, c.lineStipple, c.fog, c.hints,
-                              c.polygonStipple, c.lists.base});
+                              c.polygonStipple, c.lists.base, {}});
+  if (mask & GL_TEXTURE_BIT) stack.back().texture = pushTextureGroup(c);
   c.popAttribState = 0;
 }
 
@@ -185,6 +185,11 @@ void Context::exec_PopAttrib() {
   }
   if (m & GL_POLYGON_STIPPLE_BIT) c.polygonStipple = s.polygonStipple;
   if (m & GL_SCISSOR_BIT) popFlushing(c, c.scissor, s.scissor);
+  if (m & GL_TEXTURE_BIT) {
+    popTextureGroup(c, s.texture);
+    popCaps({GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP, GL_TEXTURE_GEN_S, GL_TEXTURE_GEN_T,
+             GL_TEXTURE_GEN_R, GL_TEXTURE_GEN_Q});
+  }
   if (m & GL_TRANSFORM_BIT) {
     if (c.matrixMode != s.matrixMode || c.lighting.normalize != s.normalize || c.lighting.rescaleNormal != s.rescale)
       c.flushVertices();

@@ -97,6 +97,9 @@ GLbitfield capabilityGroup(GLenum cap) {
       return GL_COLOR_BUFFER_BIT;
     case GL_FOG: case GL_COLOR_SUM: return GL_FOG_BIT;
     case GL_LINE_SMOOTH: case GL_LINE_STIPPLE: return GL_LINE_BIT;
+    case GL_TEXTURE_1D: case GL_TEXTURE_2D: case GL_TEXTURE_3D: case GL_TEXTURE_CUBE_MAP:
+    case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_TEXTURE_GEN_R: case GL_TEXTURE_GEN_Q:
+      return GL_TEXTURE_BIT;
     case GL_POINT_SMOOTH: return GL_POINT_BIT;
     default: return 0;  // groups glPopAttrib does not restore in glff
   }

@@ -330,6 +330,15 @@ int paramCount(GLenum pname) {
   return pname == GL_TEXTURE_BORDER_COLOR || pname == GL_TEXTURE_ENV_COLOR ? 4 : 1;
 }
 
+std::shared_ptr<TextureObject>& defaultObject(ContextImpl& c, GLenum target) {
+  return target == GL_TEXTURE_1D ? c.textures.default1D
+         : target == GL_TEXTURE_2D ? c.textures.default2D
+         : target == GL_TEXTURE_3D ? c.textures.default3D
+                                   : c.textures.defaultCube;
+}
+
+constexpr GLenum kTargets[4] = {GL_TEXTURE_1D, GL_TEXTURE_2D, GL_TEXTURE_3D, GL_TEXTURE_CUBE_MAP};
+
 // GL_GENERATE_MIPMAP (teximage.c check_gen_mipmap, st_generate_mipmap): a new base-level image
 // below GL_TEXTURE_MAX_LEVEL redefines the levels under it down to 1x1 (or the max level), each
 // drawn from the one above by util_gen_mipmap's blit: the 8-bit bilinear sample, clamped to the
@@ -471,29 +480,9 @@ void Context::exec_DeleteTextures(GLsizei n, const GLuint* names) {
 void Context::exec_BindTexture(GLenum target, GLuint name) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  std::shared_ptr<TextureObject>* slot = boundSlot(c, target);
-  if (!slot) return c.setError(GL_INVALID_ENUM);
+  if (!boundSlot(c, target)) return c.setError(GL_INVALID_ENUM);
   if (!unitZero(c, "textures on units other than 0")) return;
-  std::shared_ptr<TextureObject> t;
-  if (name == 0) {
-    t = target == GL_TEXTURE_1D ? c.textures.default1D
-        : target == GL_TEXTURE_2D ? c.textures.default2D
-        : target == GL_TEXTURE_3D ? c.textures.default3D
-                                  : c.textures.defaultCube;
-  } else {
-    std::shared_ptr<TextureObject>& named = c.textures.objects[name];
-    if (!named) {
-      named = std::make_shared<TextureObject>();
-      named->name = name;
-    }
-    if (named->target && named->target != target) return c.setError(GL_INVALID_OPERATION);
-    named->target = target;
-    t = named;
-  }
-  if (*slot == t) return;
-  c.flushVertices();
-  c.changed(GL_TEXTURE_BIT);
-  *slot = t;
+  bindTexture(c, target, name);
 }
 
 GLboolean Context::exec_IsTexture(GLuint name) {
@@ -796,6 +785,60 @@ void Context::exec_GetTexGeniv(GLenum coord, GLenum pname, GLint* params) {
   if (!getTexGen(c, coord, pname, v) || !params) return;
   // (GLint) casts of the floats; the mode is an enum.
   for (int k = 0; k < texGenCount(pname); ++k) params[k] = lanes::Scalar::truncate(v[k]);
+}
+
+// glBindTexture after its checks (texobj.c bind_texture): a new name makes an object.
+void bindTexture(ContextImpl& c, GLenum target, GLuint name) {
+  std::shared_ptr<TextureObject>* slot = boundSlot(c, target);
+  std::shared_ptr<TextureObject> t;
+  if (name == 0) {
+    t = defaultObject(c, target);
+  } else {
+    std::shared_ptr<TextureObject>& named = c.textures.objects[name];
+    if (!named) {
+      named = std::make_shared<TextureObject>();
+      named->name = name;
+    }
+    if (named->target && named->target != target) return c.setError(GL_INVALID_OPERATION);
+    named->target = target;
+    t = named;
+  }
+  if (*slot == t) return;
+  c.flushVertices();
+  c.changed(GL_TEXTURE_BIT);
+  *slot = t;
+}
+
+TextureFrame pushTextureGroup(ContextImpl& c) {
+  TextureFrame f;
+  f.unit = c.textures.unit;
+  f.activeUnit = c.textures.activeUnit;
+  for (int k = 0; k < 4; ++k) {
+    const TextureObject& bound = **boundSlot(c, kTargets[k]);
+    f.names[k] = bound.name;
+    if (bound.name != 0) f.bound[k].copyParameters(bound);
+    f.defaults[k].copyParameters(*defaultObject(c, kTargets[k]));
+  }
+  return f;
+}
+
+// pop_texture_group: the unit's state copied back, each target rebound by name where another name
+// is bound now (a deleted name comes back as a new object), the saved parameters copied into the
+// bound named objects and into the default objects, then the active unit.
+void popTextureGroup(ContextImpl& c, const TextureFrame& f) {
+  c.flushVertices();
+  TextureUnit& u = c.textures.unit;
+  u.envMode = f.unit.envMode;
+  std::copy(f.unit.envColor, f.unit.envColor + 4, u.envColor);
+  u.lodBias = f.unit.lodBias;
+  u.gen = f.unit.gen;
+  for (int k = 0; k < 4; ++k) {
+    std::shared_ptr<TextureObject>& slot = *boundSlot(c, kTargets[k]);
+    if (slot->name != f.names[k]) bindTexture(c, kTargets[k], f.names[k]);
+    if (slot->name != 0) slot->copyParameters(f.bound[k]);
+    defaultObject(c, kTargets[k])->copyParameters(f.defaults[k]);
+  }
+  c.textures.activeUnit = f.activeUnit;
 }
 
 }  // namespace glff

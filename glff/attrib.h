@@ -4,6 +4,7 @@
 #include <map>
 
 #include "state.h"
+#include "texture.h"
 
 namespace glff {
 
@@ -36,6 +37,7 @@ struct AttribFrame {
   Hints hints;
   StipplePattern polygonStipple;
   GLuint listBase;
+  TextureFrame texture;  // GL_TEXTURE_BIT only
 };
 
 

@@ -169,6 +169,11 @@ inline bool oneOf(GLenum v, std::initializer_list<GLenum> allowed) {
   return std::find(allowed.begin(), allowed.end(), v) != allowed.end();
 }
 
+// glBindTexture after its checks, and GL_TEXTURE_BIT's push and pop (api_texture.cpp).
+void bindTexture(ContextImpl& c, GLenum target, GLuint name);
+TextureFrame pushTextureGroup(ContextImpl& c);
+void popTextureGroup(ContextImpl& c, const TextureFrame& f);
+
 // glEnable/glDisable after the begin/end check (_mesa_set_enable), also for glPopAttrib.
 void setCapability(ContextImpl& c, GLenum cap, bool on);
 // glColorMaterial with valid arguments (_mesa_ColorMaterial), also for glPopAttrib.

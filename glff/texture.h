@@ -6,6 +6,7 @@
 
 #include <GL/gl.h>
 
+#include <algorithm>
 #include <array>
 #include <cstdint>
 #include <map>
@@ -42,6 +43,18 @@ struct TextureObject {
   GLint baseLevel = 0, maxLevel = 1000;
   bool generateMipmap = false;
   GLenum compareMode = GL_NONE, compareFunc = GL_LEQUAL, depthMode = GL_LUMINANCE;
+  // The parameters glPushAttrib(GL_TEXTURE_BIT) saves (attrib.c copy_texture_attribs: the object's
+  // and its sampler's Attrib), everything but the name, target and images.
+  void copyParameters(const TextureObject& f) {
+    minFilter = f.minFilter, magFilter = f.magFilter;
+    wrapS = f.wrapS, wrapT = f.wrapT, wrapR = f.wrapR;
+    std::copy(f.borderColor, f.borderColor + 4, borderColor);
+    priority = f.priority;
+    minLod = f.minLod, maxLod = f.maxLod, lodBias = f.lodBias;
+    baseLevel = f.baseLevel, maxLevel = f.maxLevel;
+    generateMipmap = f.generateMipmap;
+    compareMode = f.compareMode, compareFunc = f.compareFunc, depthMode = f.depthMode;
+  }
 };
 
 // Texture-coordinate generation for one of s, t, r, q (texgen.c, GL 1.5 section 2.11.4).
@@ -59,6 +72,16 @@ struct TextureUnit {
   float lodBias = 0.0f;  // GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS
   std::array<TexGen, 4> gen;  // s, t, r, q; the planes of s and t start as (1,0,0,0) and (0,1,0,0)
   TextureUnit() { gen[0].objectPlane[0] = gen[0].eyePlane[0] = gen[1].objectPlane[1] = gen[1].eyePlane[1] = 1.0f; }
+};
+
+// What glPushAttrib(GL_TEXTURE_BIT) keeps (attrib.c): the unit's fixed-function state (environment,
+// LOD bias, texgen; the enables are in the frame's recorded capabilities), the names bound to each
+// target and those objects' parameters, the default objects' parameters, the active unit.
+struct TextureFrame {
+  TextureUnit unit;  // its bindings are not restored from here: by name, below
+  std::array<GLuint, 4> names{};                // 1D, 2D, 3D, cube map
+  std::array<TextureObject, 4> bound, defaults;  // parameters only (copyParameters)
+  GLenum activeUnit = GL_TEXTURE0;
 };
 
 struct TextureState {
