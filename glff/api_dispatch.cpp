@@ -47,7 +47,7 @@ constexpr ListKind listKind(std::string_view n) {
       "Lightfv", "Lightiv", "LightModelfv", "LightModeliv", "LoadMatrixf", "LoadMatrixd", "MultMatrixf",
       "MultMatrixd", "LoadTransposeMatrixf", "LoadTransposeMatrixd", "MultTransposeMatrixf",
       "MultTransposeMatrixd", "Fogi", "Fogfv", "Fogiv", "PolygonStipple", "FogCoordf", "FogCoordfv", "FogCoordd",
-      "FogCoorddv", "ShadeModel", "TexImage2D", "TexSubImage2D", "TexParameterfv", "TexParameteriv", "TexEnvfv",
+      "FogCoorddv", "ShadeModel", "TexImage2D", "TexSubImage2D", "TexImage1D", "TexSubImage1D", "TexParameterfv", "TexParameteriv", "TexEnvfv",
       "TexEnviv", "TexGenfv", "TexGendv", "TexGeniv"};
   for (std::string_view v : kVertex)
     if (n == v) return ListKind::SelfCompiled;

@@ -44,7 +44,6 @@ const std::map<GLenum, const char*>& storedOnlyCaps() {
       {GL_SAMPLE_ALPHA_TO_ONE, "GL_SAMPLE_ALPHA_TO_ONE"},
       {GL_SAMPLE_COVERAGE, "GL_SAMPLE_COVERAGE"},
       {GL_STENCIL_TEST, "GL_STENCIL_TEST"},
-      {GL_TEXTURE_1D, "GL_TEXTURE_1D"},
       {GL_TEXTURE_3D, "GL_TEXTURE_3D"},
       {GL_TEXTURE_CUBE_MAP, "GL_TEXTURE_CUBE_MAP"},
       {GL_MAP1_VERTEX_3, "GL_MAP1_VERTEX_3"},
@@ -74,7 +73,7 @@ bool* capability(ContextImpl& c, GLenum cap) {
     case GL_POLYGON_OFFSET_POINT: return &c.polygon.offsetPoint;
     case GL_POLYGON_STIPPLE: return &c.polygon.stipple;
     case GL_LINE_STIPPLE: return &c.lineStipple.enabled;
-    case GL_TEXTURE_2D:  // these are read in validate.cpp
+    case GL_TEXTURE_1D: case GL_TEXTURE_2D:  // these are read in validate.cpp
     case GL_TEXTURE_GEN_S: case GL_TEXTURE_GEN_T: case GL_TEXTURE_GEN_R: case GL_TEXTURE_GEN_Q:
       return &c.storedCaps[cap];
   }

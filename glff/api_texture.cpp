@@ -380,12 +380,15 @@ void generateMipmaps(TextureObject& t, int level) {
   }
 }
 
-// glTexImage2D's checks (teximage.c texture_error_check), then the image. `proxy`: only the checks.
-void texImage2D(ContextImpl& c, GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height, GLint border,
-                GLenum format, GLenum type, const void* pixels) {
+// glTexImage1D's and glTexImage2D's checks (teximage.c texture_error_check), then the image; a 1D
+// image is a row of height 1 (`dims` 1: its border pads the row only). `proxy`: only the checks.
+void texImage(ContextImpl& c, int dims, GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height,
+              GLint border, GLenum format, GLenum type, const void* pixels) {
   c.flushVertices();
-  const bool proxy = target == GL_PROXY_TEXTURE_2D;
-  if (target != GL_TEXTURE_2D && !proxy) {
+  const GLenum plain = dims == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D;
+  const bool proxy = target == (dims == 1 ? GL_PROXY_TEXTURE_1D : GL_PROXY_TEXTURE_2D);
+  if (dims == 1 && target != plain && !proxy) return c.setError(GL_INVALID_ENUM);
+  if (target != plain && !proxy) {
     if (oneOf(target, {GL_TEXTURE_CUBE_MAP_POSITIVE_X, GL_TEXTURE_CUBE_MAP_NEGATIVE_X, GL_TEXTURE_CUBE_MAP_POSITIVE_Y,
                        GL_TEXTURE_CUBE_MAP_NEGATIVE_Y, GL_TEXTURE_CUBE_MAP_POSITIVE_Z, GL_TEXTURE_CUBE_MAP_NEGATIVE_Z,
                        GL_PROXY_TEXTURE_CUBE_MAP})) {
@@ -399,8 +402,9 @@ void texImage2D(ContextImpl& c, GLenum target, GLint level, GLint internal, GLsi
   const GLenum base = baseFormatOf(internal, eightBits);
   if (level < 0 || level >= kMaxTextureLevels) return c.setError(GL_INVALID_VALUE);
   if (!base) return c.setError(GL_INVALID_VALUE);
-  if (border < 0 || border > 1 || width < 2 * border || height < 2 * border) return c.setError(GL_INVALID_VALUE);
-  const int w = width - 2 * border, h = height - 2 * border;
+  const GLint rowBorder = dims == 1 ? 0 : border;
+  if (border < 0 || border > 1 || width < 2 * border || height < 2 * rowBorder) return c.setError(GL_INVALID_VALUE);
+  const int w = width - 2 * border, h = height - 2 * rowBorder;
   if (w > (kMaxTextureSize >> level) || h > (kMaxTextureSize >> level)) {
     if (proxy) return;  // the proxy's image is left empty
     return c.setError(GL_INVALID_VALUE);
@@ -408,16 +412,17 @@ void texImage2D(ContextImpl& c, GLenum target, GLint level, GLint internal, GLsi
   if (!formatComponents(format)) return c.setError(GL_INVALID_ENUM);
   if (!validType(type)) return c.setError(GL_INVALID_ENUM);
   if (proxy) {
-    warnUnimplemented("GL_PROXY_TEXTURE_2D");
+    warnUnimplemented("proxy textures");
     return;
   }
   if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) {
-    warnUnimplemented(("glTexImage2D from " + enumName(type) + " data").c_str());
+    warnUnimplemented(("glTexImage from " + enumName(type) + " data").c_str());
     return c.setError(GL_INVALID_OPERATION);
   }
   if (!eightBits) warnUnimplemented("sized internal formats of other than 8 bits (stored with 8 bits per channel)");
   c.changed(GL_TEXTURE_BIT);
-  TextureImage& img = c.textures.unit.bound2D->levels[level];
+  TextureObject& obj = dims == 1 ? *c.textures.unit.bound1D : *c.textures.unit.bound2D;
+  TextureImage& img = obj.levels[level];
   img.width = w;
   img.height = h;
   img.border = border;
@@ -431,12 +436,12 @@ void texImage2D(ContextImpl& c, GLenum target, GLint level, GLint internal, GLsi
     if (border) {
       if (ps.rowLength == 0) ps.rowLength = width;
       ps.skipPixels += 1;
-      ps.skipRows += 1;
+      ps.skipRows += rowBorder;
     }
     if (unpackAddressable(ps, w, h, format, type)) img.rgba = unpackImage(ps, w, h, format, type, pixels, base);
     else warnUnimplemented("texture unpack offsets beyond 64 bits (nothing read; the image is zeros)");
   }
-  generateMipmaps(*c.textures.unit.bound2D, level);
+  generateMipmaps(obj, level);
 }
 
 }  // namespace
@@ -541,15 +546,14 @@ void Context::exec_ClientActiveTexture(GLenum unit) {
 
 // --- Images ---
 
-void Context::exec_TexImage2D(GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height, GLint border,
-                              GLenum format, GLenum type, const GLvoid* pixels) {
-  ContextImpl& c = *impl_;
+// glTexImage1D and glTexImage2D. In a list (save_TexImage1D/2D) the image is unpacked now and
+// replayed with default unpacking: as RGBA bytes, replayed as GL_RGBA, each base format takes from
+// them what it would have taken from the original groups (unpackImage's expansion), and a float was
+// converted once, as it would be at the call.
+void texImageEntry(ContextImpl& c, int dims, GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height,
+                   GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
   if (listRecording(c)) {
-    // save_TexImage2D: the image is unpacked into the list now and replayed with default unpacking.
     if (listInsideBeginEnd(c)) return listCompileError(c, GL_INVALID_OPERATION);
-    // The client image unpacked now, as RGBA bytes: replayed as GL_RGBA, each base format takes
-    // from them what it would have taken from the original groups (unpackImage's expansion), and a
-    // float was converted once, as it would be at the call.
     const bool simple = formatComponents(format) && (type == GL_UNSIGNED_BYTE || type == GL_FLOAT) && pixels &&
                         width > 0 && height > 0 && width <= kMaxTextureSize + 2 && height <= kMaxTextureSize + 2 &&
                         unpackAddressable(c.arrays.unpack, width, height, format, type);
@@ -559,38 +563,49 @@ void Context::exec_TexImage2D(GLenum target, GLint level, GLint internal, GLsize
       ContextImpl& xc = x.impl();
       const PixelStore saved = xc.arrays.unpack;
       xc.arrays.unpack = PixelStore{};
-      if (simple) x.exec_TexImage2D(target, level, internal, width, height, border, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-      else x.exec_TexImage2D(target, level, internal, width, height, border, format, type, nullptr);
+      if (simple) texImageEntry(xc, dims, target, level, internal, width, height, border, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
+      else texImageEntry(xc, dims, target, level, internal, width, height, border, format, type, nullptr);
       xc.arrays.unpack = saved;
     });
     if (!listExecuteToo(c)) return;
   }
   GLFF_OUTSIDE_BEGIN_END(c);
-  texImage2D(c, target, level, internal, width, height, border, format, type, pixels);
+  texImage(c, dims, target, level, internal, width, height, border, format, type, pixels);
 }
 
-void Context::exec_TexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height,
-                                 GLenum format, GLenum type, const GLvoid* pixels) {
-  ContextImpl& c = *impl_;
+void Context::exec_TexImage2D(GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height, GLint border,
+                              GLenum format, GLenum type, const GLvoid* pixels) {
+  texImageEntry(*impl_, 2, target, level, internal, width, height, border, format, type, pixels);
+}
+void Context::exec_TexImage1D(GLenum target, GLint level, GLint internal, GLsizei width, GLint border, GLenum format,
+                              GLenum type, const GLvoid* pixels) {
+  texImageEntry(*impl_, 1, target, level, internal, width, 1, border, format, type, pixels);
+}
+
+// glTexSubImage1D and glTexSubImage2D; a 1D image's border pads its row only.
+void texSubImage(ContextImpl& c, int dims, GLenum target, GLint level, GLint x, GLint y, GLsizei width,
+                 GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
   if (listRecording(c)) {
-    warnUnimplemented("glTexSubImage2D in a display list (ignored there)");
+    warnUnimplemented("glTexSubImage in a display list (ignored there)");
     if (!listExecuteToo(c)) return;
   }
   GLFF_OUTSIDE_BEGIN_END(c);
   c.flushVertices();
-  if (target != GL_TEXTURE_2D) return c.setError(GL_INVALID_ENUM);
+  if (target != (dims == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D)) return c.setError(GL_INVALID_ENUM);
   if (!unitZero(c, "textures on units other than 0")) return;
   if (level < 0 || level >= kMaxTextureLevels) return c.setError(GL_INVALID_VALUE);
-  TextureImage& img = c.textures.unit.bound2D->levels[level];
+  TextureObject& obj = dims == 1 ? *c.textures.unit.bound1D : *c.textures.unit.bound2D;
+  TextureImage& img = obj.levels[level];
+  const GLint rowBorder = dims == 1 ? 0 : img.border;
   if (!img.baseFormat) return c.setError(GL_INVALID_OPERATION);  // no image to update
   if (!formatComponents(format) || !validType(type)) return c.setError(GL_INVALID_ENUM);
   // The border counts in the offsets (texsubimage_error_check against -border and width + border).
-  const int64_t x0 = int64_t(x) + img.border, y0 = int64_t(y) + img.border;
-  if (width < 0 || height < 0 || x < -img.border || y < -img.border || x0 + width > img.width + 2 * img.border ||
-      y0 + height > img.height + 2 * img.border)
+  const int64_t x0 = int64_t(x) + img.border, y0 = int64_t(y) + rowBorder;
+  if (width < 0 || height < 0 || x < -img.border || y < -rowBorder || x0 + width > img.width + 2 * img.border ||
+      y0 + height > img.height + 2 * rowBorder)
     return c.setError(GL_INVALID_VALUE);
   if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) {
-    warnUnimplemented(("glTexSubImage2D from " + enumName(type) + " data").c_str());
+    warnUnimplemented(("glTexSubImage from " + enumName(type) + " data").c_str());
     return c.setError(GL_INVALID_OPERATION);
   }
   if (width == 0 || height == 0 || !pixels) return;
@@ -604,11 +619,20 @@ void Context::exec_TexSubImage2D(GLenum target, GLint level, GLint x, GLint y, G
   for (int j = 0; j < height; ++j)
     for (int i = 0; i < width; ++i) {
       // Texels of the stripped border are not stored.
-      const int64_t tx = x0 + i - img.border, ty = y0 + j - img.border;
+      const int64_t tx = x0 + i - img.border, ty = y0 + j - rowBorder;
       if (tx < 0 || ty < 0 || tx >= img.width || ty >= img.height) continue;
       std::copy_n(&sub[(size_t(j) * width + i) * 4], 4, &img.rgba[(size_t(ty) * img.width + tx) * 4]);
     }
-  generateMipmaps(*c.textures.unit.bound2D, level);
+  generateMipmaps(obj, level);
+}
+
+void Context::exec_TexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height,
+                                 GLenum format, GLenum type, const GLvoid* pixels) {
+  texSubImage(*impl_, 2, target, level, x, y, width, height, format, type, pixels);
+}
+void Context::exec_TexSubImage1D(GLenum target, GLint level, GLint x, GLsizei width, GLenum format, GLenum type,
+                                 const GLvoid* pixels) {
+  texSubImage(*impl_, 1, target, level, x, 0, width, 1, format, type, pixels);
 }
 
 // --- Parameters and environment ---

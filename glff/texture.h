@@ -108,6 +108,7 @@ struct TexLod {
 // st_convert_sampler and llvmpipe's sampler key derive them (research/texturing/round3/NOTES.md).
 struct TextureDraw {
   bool enabled = false;        // the fragment program samples unit 0
+  bool oneD = false;           // a 1D texture, stored as one row: t is not read
   const TextureImage* image = nullptr;  // the base level (the environment's base format, rho's size)
   std::array<const TextureImage*, kMaxTextureLevels> levels{};  // by level number, first to last
   int first = 0, last = 0;     // the view's levels: GL_TEXTURE_BASE_LEVEL to the last one sampled

@@ -191,10 +191,17 @@ inline void environment(const TextureDraw& td, const float tex[4], float col[4])
 // rho^2 > 1) or lod = fast_log2(rho^2) / 2, biased and clamped, minified when lod > 0.
 inline TexLod quadLod(const TextureDraw& td, const float tl[2], const float tr[2], const float bl[2]) {
   const float w = static_cast<float>(td.image->width), h = static_cast<float>(td.image->height);
-  const float sx = w * (tr[0] - tl[0]), tx = h * (tr[1] - tl[1]);
-  const float sy = w * (bl[0] - tl[0]), ty = h * (bl[1] - tl[1]);
-  const float rx = sx * sx + tx * tx, ry = sy * sy + ty * ty;
-  const float rho2 = std::max(rx, ry);
+  const float sx = w * (tr[0] - tl[0]), sy = w * (bl[0] - tl[0]);
+  // A 1D texture: (W dsdx)^2 and (W dsdy)^2 alone. The source suggests its rho is not squared
+  // (lp_build_rho's no_rho_opt needs two dimensions) with floor(log2(rho)) on the fast path, but
+  // OSMesa's nearest-mip levels follow the squared form's rounding (conformance/scenes/texture1d).
+  float rho2;
+  if (td.oneD) {
+    rho2 = std::max(sx * sx, sy * sy);
+  } else {
+    const float tx = h * (tr[1] - tl[1]), ty = h * (bl[1] - tl[1]);
+    rho2 = std::max(sx * sx + tx * tx, sy * sy + ty * ty);
+  }
   TexLod q;
   q.level0 = q.level1 = td.first;
   float lod;
@@ -263,7 +270,7 @@ inline TexLod pixelLod(const TextureDraw& td, int x, int y, Coords coords) {
 // level choice.
 inline void textureFragment(const TextureDraw& td, const float st[2], const TexLod& q, float col[4]) {
   float tex[4];
-  texsample::sample(td, q, st[0], st[1], tex);
+  texsample::sample(td, q, st[0], td.oneD ? 0.0f : st[1], tex);
   texsample::environment(td, tex, col);
 }
 

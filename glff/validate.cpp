@@ -116,15 +116,17 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
   td = TextureDraw{};
   out.texGen = {};
   out.texGenOn = false;
-  const bool on2D = ctx.storedCap(GL_TEXTURE_2D);
-  const bool onOther = ctx.storedCap(GL_TEXTURE_1D) || ctx.storedCap(GL_TEXTURE_3D) || ctx.storedCap(GL_TEXTURE_CUBE_MAP);
-  if (onOther) warnUnimplemented("1D, 3D and cube-map texturing (drawn with the 2D texture, or untextured)");
-  if (!on2D) return;
-  const TextureObject& t = *ctx.textures.unit.bound2D;
-  // An incomplete texture leaves the unit off, as if disabled (update_ff_texture_state takes the
-  // enabled targets that are complete; measured against OSMesa for every environment).
-  if (!complete2D(t)) return;
+  if (ctx.storedCap(GL_TEXTURE_3D) || ctx.storedCap(GL_TEXTURE_CUBE_MAP))
+    warnUnimplemented("3D and cube-map texturing (drawn with the 2D or 1D texture, or untextured)");
+  // update_ff_texture_state takes the first enabled target, by priority (2D before 1D), whose
+  // texture is complete; with none the unit is off (measured against OSMesa for every environment).
+  const TextureObject* chosen = nullptr;
+  if (ctx.storedCap(GL_TEXTURE_2D) && complete2D(*ctx.textures.unit.bound2D)) chosen = ctx.textures.unit.bound2D.get();
+  else if (ctx.storedCap(GL_TEXTURE_1D) && complete2D(*ctx.textures.unit.bound1D)) chosen = ctx.textures.unit.bound1D.get();
+  if (!chosen) return;
+  const TextureObject& t = *chosen;
   td.enabled = true;
+  td.oneD = chosen == ctx.textures.unit.bound1D.get();
   validateTexGen(ctx, out);
   td.envMode = ctx.textures.unit.envMode;
   // The environment colour reaches the fragment program clamped to [0, 1], with a float buffer too
@@ -145,7 +147,7 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
   for (int l = td.first; l <= td.last; ++l) td.levels[l] = &t.levels[l];
   td.filter = t.magFilter;
   td.wrapS = t.wrapS;
-  td.wrapT = t.wrapT;
+  td.wrapT = td.oneD ? GL_CLAMP_TO_EDGE : t.wrapT;  // a 1D texture has no t axis (its one row)
   td.aos = td.wrapS != GL_CLAMP && td.wrapT != GL_CLAMP;  // GL_CLAMP on an axis: the float sampler
   // The resource's level-0 size is the base level's times 2^base: a power of two where that is.
   td.potS = mesa::powerOfTwo(base.width);

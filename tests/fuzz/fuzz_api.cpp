@@ -727,11 +727,17 @@ class Fuzzer {
         const void* pixels = fits && in_.byte() % 8 ? data.data() : nullptr;
         // Arguments that read input go through locals (or CALL's braces): GCC evaluates function
         // arguments right to left, clang left to right, and both builds must replay the same calls.
+        // GL_TEXTURE_1D takes the 1D calls, with the same buffer (its rows beyond the first unread).
+        const bool oneD = target == GL_TEXTURE_1D;
         if (sub) {
           const GLint xoff = in_.small(6) - 1, yoff = in_.small(6) - 1;
-          gl.TexSubImage2D(target, level, xoff, yoff, w, h, format, type, pixels);
+          if (oneD) gl.TexSubImage1D(target, level, xoff, w, format, type, pixels);
+          else gl.TexSubImage2D(target, level, xoff, yoff, w, h, format, type, pixels);
+        } else if (oneD) {
+          gl.TexImage1D(target, level, internal, w, border, format, type, pixels);
+        } else {
+          gl.TexImage2D(target, level, internal, w, h, border, format, type, pixels);
         }
-        else gl.TexImage2D(target, level, internal, w, h, border, format, type, pixels);
         break;
       }
       case 2: {
