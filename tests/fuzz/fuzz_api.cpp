@@ -161,8 +161,13 @@ struct Gl {
   // factor (one pointing into the screen) that crosses 0: NaN colours, in llvmpipe as in glff
   // (docs/robustness.md, run 11). A float buffer may then hold NaN from finite input.
   bool linesDrawn = false;
+  // A glVertex outside glBegin/glEnd (undefined in GL): Mesa's vbo keeps it in its buffer, where a
+  // later primitive draws it with whatever w it had (run 12: NaN at the same pixel in Mesa).
+  bool strayVertex = false;
   template <class... A>
   void noteDraw(std::string_view name, A... a) {
+    const bool vertex = name.size() > 6 && name.substr(0, 6) == "Vertex" && name[6] >= '2' && name[6] <= '4';
+    if (vertex && !ctx.impl().insideBeginEnd) strayVertex = true;
     if constexpr (sizeof...(A) > 0) noteMode(name, a...);
   }
   template <class M, class... A>
@@ -325,7 +330,8 @@ class Fuzzer {
 
   // Values the sequence asked for that Mesa, too, carries into a float colour buffer: a non-finite
   // clear colour, blending (additive blends overflow), matrices or arrays whose products can
-  // overflow or underflow w (the perspective divide then gives 0 * inf), lines (Gl::linesDrawn).
+  // overflow or underflow w (the perspective divide then gives 0 * inf), lines (Gl::linesDrawn),
+  // vertices outside glBegin/glEnd (Gl::strayVertex).
   void checkTaint() {
     if (tainted_ || !in_.strict || in_.wild) {
       tainted_ = true;
@@ -338,7 +344,7 @@ class Fuzzer {
       return false;
     };
     const glff::ContextImpl& c = impl();
-    tainted_ |= gl_.linesDrawn;
+    tainted_ |= gl_.linesDrawn || gl_.strayVertex;
     for (float v : c.clearColor) tainted_ |= !std::isfinite(v);
     for (const auto& f : c.attribStack) tainted_ |= f.colorOps.blend;
     tainted_ |= c.colorOps.blend || wildMatrix(c.modelview) || wildMatrix(c.projection);
