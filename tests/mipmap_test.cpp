@@ -48,7 +48,7 @@ TEST(Mipmap, TheLevelIsLog2OfTheMinification) {
   for (int k = 0; k <= 6; ++k) {
     const TexLod q = lodAt(td, std::ldexp(1.0f, k) * 1.1f);  // 10% past the power of two
     EXPECT_EQ(q.level0, k) << k;
-    EXPECT_EQ(q.minified, k > 0 || 1.1f > 1.0f);
+    EXPECT_TRUE(q.minified) << k;  // every one of them past 1 texel per pixel
   }
   EXPECT_FALSE(lodAt(td, 0.5f).minified);  // magnified: the base level
   EXPECT_EQ(lodAt(td, 0.5f).level0, 0);

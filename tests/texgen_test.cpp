@@ -147,7 +147,7 @@ TEST(TexGen, ObjectLinearIgnoresTheModelviewEyeLinearTakesThePlaneAtTheCall) {
     const auto& v = verts[i];
     const double want = eyePlane[0] * v[0] + eyePlane[1] * v[1] + eyePlane[2] * v[2] + eyePlane[3];
     EXPECT_NEAR(moved[i][1], want, 1e-5) << i;
-    EXPECT_NEAR(moved[i][0], tc[i][0], 0) << i;
+    EXPECT_EQ(moved[i][0], tc[i][0]) << i;  // object linear: the modelview plays no part
   }
 }
 
