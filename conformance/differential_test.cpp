@@ -195,8 +195,12 @@ class Generator {
       }
       case 12: return CALL("LoadIdentity", gl.LoadIdentity());
       case 13: {
+        // On the texture matrix a frustum makes q = -r, 0 for every glTexCoord2f: the NaN coordinates
+        // of known-differences.md. There the same picks give an orthographic matrix instead (the
+        // mode read at the call; a list compiled in another mode may still run it on the texture).
         const double n = pick(5) == 0 ? -1.0 : 1.0, f = pick(6) == 0 ? n : 10.0;
-        return CALL("Frustum", gl.Frustum(-1, 1, -1, 1, n, f));
+        return CALL("Frustum", GLint mode = 0; gl.GetIntegerv(GL_MATRIX_MODE, &mode);
+                    if (mode == GL_TEXTURE) gl.Ortho(-1, 1, -1, 1, n, f); else gl.Frustum(-1, 1, -1, 1, n, f));
       }
       case 14: {
         // 0x20 is no primitive at all (0xA..0xE are GL 3.2+ adjacency modes Mesa accepts).
@@ -243,9 +247,10 @@ class Generator {
   }
 
   // Texturing: small images, filters, wraps, environments, the enable, texture coordinates, bindings,
-  // texgen and the texture matrix.
+  // texgen, the texture matrix, and images copied from the framebuffer (32 x 32; rectangles partly
+  // outside it too).
   Call texture() {
-    switch (texPick(11)) {
+    switch (texPick(13)) {
       case 0: {
         static const GLint internals[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_INTENSITY, GL_LUMINANCE_ALPHA, 3, 5};
         static const GLenum formats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_BGRA, GL_LUMINANCE_ALPHA};
@@ -321,6 +326,24 @@ class Generator {
         for (GLfloat& x : plane) x = std::uniform_real_distribution<float>(-2, 2)(texRng_);
         return CALL("TexGen plane " + std::to_string(coord) + " " + std::to_string(which),
                     gl.TexGenfv(coord, which, plane));
+      }
+      case 11: {
+        static const GLint internals[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_INTENSITY, GL_LUMINANCE_ALPHA};
+        const GLint internal = internals[texPick(6)];
+        const GLint border = texPick(4) == 0 ? 1 : 0;
+        const GLint x = static_cast<GLint>(texPick(44)) - 8, y = static_cast<GLint>(texPick(44)) - 8;
+        const GLsizei w = static_cast<GLsizei>(2 * border + 1 + texPick(12)), h = static_cast<GLsizei>(2 * border + 1 + texPick(12));
+        return CALL("CopyTexImage2D " + std::to_string(internal) + " " + std::to_string(x) + "," + std::to_string(y) + " " +
+                        std::to_string(w) + "x" + std::to_string(h) + " border " + std::to_string(border),
+                    gl.CopyTexImage2D(GL_TEXTURE_2D, 0, internal, x, y, w, h, border));
+      }
+      case 12: {
+        const GLint xo = static_cast<GLint>(texPick(4)), yo = static_cast<GLint>(texPick(4));
+        const GLint x = static_cast<GLint>(texPick(44)) - 8, y = static_cast<GLint>(texPick(44)) - 8;
+        const GLsizei w = static_cast<GLsizei>(1 + texPick(8)), h = static_cast<GLsizei>(1 + texPick(8));
+        return CALL("CopyTexSubImage2D " + std::to_string(xo) + "," + std::to_string(yo) + " from " + std::to_string(x) +
+                        "," + std::to_string(y) + " " + std::to_string(w) + "x" + std::to_string(h),
+                    gl.CopyTexSubImage2D(GL_TEXTURE_2D, 0, xo, yo, x, y, w, h));
       }
       default: {
         // An affine texture matrix, the mode put back: a projective one (q = 0 somewhere) takes

@@ -121,6 +121,187 @@ void objectsCase(GL& gl, Rec<GL>& r) {
   r.err("delete");
 }
 
+// --- 1b. Proxy targets, borders, copies from the framebuffer ---
+template <class GL>
+void levelParams(GL& gl, Rec<GL>& r, GLenum target, GLint level, const char* what) {
+  std::string s = std::string(what) + ":";
+  for (GLenum p : {GL_TEXTURE_WIDTH, GL_TEXTURE_HEIGHT, GL_TEXTURE_BORDER, GL_TEXTURE_INTERNAL_FORMAT,
+                   GL_TEXTURE_RED_SIZE, GL_TEXTURE_ALPHA_SIZE, GL_TEXTURE_LUMINANCE_SIZE, GL_TEXTURE_INTENSITY_SIZE}) {
+    GLint v = -7;
+    gl.GetTexLevelParameteriv(target, level, p, &v);
+    s += " " + std::to_string(v);
+  }
+  r.log.add(s);
+  r.err(what);
+}
+
+template <class GL>
+void proxyCopyCase(GL& gl, Rec<GL>& r) {
+  levelParams(gl, r, GL_PROXY_TEXTURE_2D, 0, "proxy initial");
+  levelParams(gl, r, GL_TEXTURE_2D, 3, "undefined level");
+  struct P { GLenum target; GLint level, internal; GLsizei w, h; GLint border; GLenum format; const char* what; };
+  const P proxies[] = {
+      {GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 64, 32, 0, GL_RGBA, "64x32"},
+      {GL_PROXY_TEXTURE_2D, 0, GL_LUMINANCE, 66, 34, 1, GL_RGBA, "66x34 border 1"},
+      {GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 32768, 32, 0, GL_RGBA, "too wide"},
+      {GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 16384, 16384, 0, GL_RGBA, "16384 square"},
+      {GL_PROXY_TEXTURE_2D, 3, GL_ALPHA, 4096, 8, 0, GL_RGBA, "level 3, too wide"},
+      {GL_PROXY_TEXTURE_2D, 3, GL_ALPHA, 2048, 8, 0, GL_RGBA, "level 3"},
+      {GL_PROXY_TEXTURE_2D, 0, GL_RGBA, -1, 32, 0, GL_RGBA, "width -1"},
+      {GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 1, 32, 1, GL_RGBA, "narrower than its border"},
+      {GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 8, 8, 2, GL_RGBA, "border 2"},
+      {GL_PROXY_TEXTURE_2D, 0, 0x1234, 8, 8, 0, GL_RGBA, "bad internal format"},
+      {GL_PROXY_TEXTURE_2D, 0, GL_RGB, 8, 8, 0, 0x1234, "bad format"},
+      {GL_PROXY_TEXTURE_2D, 0, GL_INTENSITY, 5, 3, 0, GL_RGBA, "5x3 intensity"},
+      {GL_PROXY_TEXTURE_2D, 15, GL_RGBA, 1, 1, 0, GL_RGBA, "level 15"},
+      {GL_PROXY_TEXTURE_2D, 0, 3, 8, 8, 0, GL_RGBA, "internal format 3"},
+      {GL_PROXY_TEXTURE_1D, 0, GL_RGB, 256, 1, 0, GL_RGBA, "1D 256"},
+      {GL_PROXY_TEXTURE_1D, 0, GL_RGB, 40000, 1, 0, GL_RGBA, "1D 40000"},
+  };
+  for (const P& p : proxies) {
+    if (p.target == GL_PROXY_TEXTURE_1D) gl.TexImage1D(p.target, p.level, p.internal, p.w, p.border, p.format, GL_UNSIGNED_BYTE, nullptr);
+    else gl.TexImage2D(p.target, p.level, p.internal, p.w, p.h, p.border, p.format, GL_UNSIGNED_BYTE, nullptr);
+    r.err(p.what);
+    levelParams(gl, r, p.target, p.level == 15 ? 14 : p.level, p.what);
+  }
+  levelParams(gl, r, GL_PROXY_TEXTURE_2D, 0, "level 0 after the others");
+  GLint iv[4] = {};
+  gl.GetTexParameteriv(GL_PROXY_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, iv);
+  r.err("glGetTexParameter of a proxy");
+  gl.BindTexture(GL_PROXY_TEXTURE_2D, 1);
+  r.err("bind a proxy");
+  gl.TexParameteri(GL_PROXY_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  r.err("glTexParameter of a proxy");
+  // A bordered image: st strips the border, and the offsets and queries see none.
+  static GLubyte texels[6 * 6 * 4];
+  for (size_t i = 0; i < sizeof texels; ++i) texels[i] = static_cast<GLubyte>(i * 37);
+  gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 6, 6, 1, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  levelParams(gl, r, GL_TEXTURE_2D, 0, "bordered image");
+  gl.TexSubImage2D(GL_PROXY_TEXTURE_2D, 0, 0, 0, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  r.err("sub image of a proxy");
+  gl.TexSubImage2D(GL_TEXTURE_2D, 0, -1, -1, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  r.err("sub image at -1 of a bordered image");
+  gl.TexSubImage2D(GL_TEXTURE_2D, 0, 3, 3, 2, 2, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  r.err("sub image to the bordered width");
+  // Copies: their checks, then images drawn with them.
+  gl.ClearColor(0.1f, 0.7f, 0.3f, 0.6f);
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  gl.Begin(GL_TRIANGLES);
+  gl.Color4f(1, 0, 0.5f, 1);
+  gl.Vertex2f(-1, -1);
+  gl.Color4f(0, 0, 1, 0.2f);
+  gl.Vertex2f(1, -1);
+  gl.Color4f(1, 1, 0, 0.7f);
+  gl.Vertex2f(0, 1);
+  gl.End();
+  gl.CopyTexSubImage2D(GL_TEXTURE_2D, 0, -1, -1, 0, 0, 2, 2);
+  r.err("copy sub image at -1");
+  gl.CopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 20, 20, 6, 6, 1);
+  r.err("copy with border 1");
+  levelParams(gl, r, GL_TEXTURE_2D, 0, "copied with a border");
+  gl.CopyTexImage2D(GL_TEXTURE_2D, 0, 3, 0, 0, 6, 6, 0);
+  r.err("copy into internal format 3");
+  gl.CopyTexImage2D(GL_TEXTURE_2D, 0, 0x1234, 0, 0, 6, 6, 0);
+  r.err("copy into a bad internal format");
+  gl.CopyTexImage2D(GL_TEXTURE_2D, 0, GL_LUMINANCE_ALPHA, 10, 30, 5, 6, 0);
+  r.err("copy 5x6");
+  levelParams(gl, r, GL_TEXTURE_2D, 0, "copied 5x6");
+  gl.CopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, -1, 6, 0);
+  r.err("copy width -1");
+  gl.CopyTexImage2D(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 0);
+  r.err("copy to a proxy");
+  gl.CopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 2);
+  r.err("copy with border 2");
+  gl.CopyTexImage2D(GL_TEXTURE_2D, 15, GL_RGBA, 0, 0, 4, 4, 0);
+  r.err("copy to level 15");
+  gl.CopyTexSubImage2D(GL_TEXTURE_2D, 3, 0, 0, 0, 0, 1, 1);
+  r.err("copy sub image of an undefined level");
+  gl.CopyTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, 0, 0, -1, 1);
+  r.err("copy sub image width -1");
+  gl.CopyTexSubImage2D(GL_TEXTURE_2D, 0, 3, 0, 40, 40, 3, 1);
+  r.err("copy sub image past the edge");
+  gl.CopyTexSubImage2D(GL_TEXTURE_2D, 0, 1, 2, 60, 50, 4, 4);
+  r.err("copy sub image partly outside the framebuffer");
+  gl.CopyTexSubImage1D(GL_TEXTURE_2D, 0, 0, 0, 0, 1);
+  r.err("copy 1D to the 2D target");
+  gl.CopyTexImage1D(GL_TEXTURE_1D, 0, GL_RGBA, 0, 30, 4, 1);
+  r.err("copy 1D with border 1");
+  levelParams(gl, r, GL_TEXTURE_1D, 0, "1D copied with a border");
+  gl.CopyTexImage1D(GL_TEXTURE_1D, 0, GL_INTENSITY, 5, 33, 16, 0);
+  gl.CopyTexSubImage1D(GL_TEXTURE_1D, 0, 4, 50, 9, 6);
+  r.err("copy 1D, sub image");
+  gl.Begin(GL_POINTS);
+  gl.CopyTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 0, 0, 4, 4, 0);
+  gl.End();
+  r.err("copy inside glBegin");
+  // Draw both textures.
+  gl.Clear(GL_COLOR_BUFFER_BIT);
+  gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TexParameteri(GL_TEXTURE_1D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_TEXTURE_ENV_MODE, GL_REPLACE);
+  for (GLenum t : {GL_TEXTURE_2D, GL_TEXTURE_1D}) {
+    gl.Enable(t);
+    const float y0 = t == GL_TEXTURE_2D ? -1.0f : 0.1f;
+    gl.Begin(GL_QUADS);
+    gl.TexCoord2f(0, 0); gl.Vertex2f(-1, y0);
+    gl.TexCoord2f(1, 0); gl.Vertex2f(1, y0);
+    gl.TexCoord2f(1, 1); gl.Vertex2f(1, y0 + 0.9f);
+    gl.TexCoord2f(0, 1); gl.Vertex2f(-1, y0 + 0.9f);
+    gl.End();
+    gl.Disable(t);
+  }
+  r.err("draw");
+}
+
+// --- 1c. glGetTexImage: every base format read out in every format, through the pack state ---
+template <class GL>
+void getTexImageCase(GL& gl, Rec<GL>& r) {
+  GLubyte texels[5 * 3 * 4];
+  for (size_t i = 0; i < sizeof texels; ++i) texels[i] = static_cast<GLubyte>(17 + i * 41);
+  gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
+  for (GLint internal : {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA, GL_INTENSITY}) {
+    gl.TexImage2D(GL_TEXTURE_2D, 1, internal, 5, 3, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+    for (GLenum format : {GL_RGBA, GL_RGB, GL_BGRA, GL_BGR, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA, GL_RED, GL_GREEN,
+                          GL_BLUE})
+      for (GLenum type : {GL_UNSIGNED_BYTE, GL_FLOAT})
+        for (int pack = 0; pack < 3; ++pack) {
+          gl.PixelStorei(GL_PACK_ALIGNMENT, pack == 1 ? 8 : 4);
+          gl.PixelStorei(GL_PACK_ROW_LENGTH, pack == 1 ? 7 : 0);
+          gl.PixelStorei(GL_PACK_SKIP_PIXELS, pack == 2 ? 2 : 0);
+          gl.PixelStorei(GL_PACK_SKIP_ROWS, pack == 2 ? 1 : 0);
+          gl.PixelStorei(GL_PACK_SWAP_BYTES, pack == 2);
+          GLubyte out[1024];
+          std::memset(out, 0xcd, sizeof out);
+          gl.GetTexImage(GL_TEXTURE_2D, 1, format, type, out);
+          r.bytes(("get " + std::to_string(internal) + " " + std::to_string(format) + " " + std::to_string(type) + " " +
+                   std::to_string(pack)).c_str(), out, 400);
+        }
+  }
+  r.err("read-outs");
+  GLubyte out[64];
+  gl.GetTexImage(GL_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+  r.err("an undefined level");
+  gl.GetTexImage(GL_TEXTURE_2D, -1, GL_RGBA, GL_UNSIGNED_BYTE, out);
+  r.err("level -1");
+  gl.GetTexImage(GL_TEXTURE_2D, 1, GL_RGBA + 100, GL_UNSIGNED_BYTE, out);
+  r.err("bad format");
+  gl.GetTexImage(GL_TEXTURE_2D, 1, GL_RGBA, GL_RGBA, out);
+  r.err("bad type");
+  gl.GetTexImage(GL_TEXTURE_2D, 1, GL_DEPTH_COMPONENT, GL_FLOAT, out);
+  r.err("depth from a colour texture");
+  gl.GetTexImage(GL_PROXY_TEXTURE_2D, 0, GL_RGBA, GL_UNSIGNED_BYTE, out);
+  r.err("proxy target");
+  gl.TexImage1D(GL_TEXTURE_1D, 0, GL_LUMINANCE_ALPHA, 4, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  std::memset(out, 0xcd, sizeof out);
+  gl.PixelStorei(GL_PACK_SWAP_BYTES, 0);
+  gl.GetTexImage(GL_TEXTURE_1D, 0, GL_RGBA, GL_FLOAT, out);
+  r.bytes("1D", out, sizeof out);
+  gl.Begin(GL_POINTS);
+  gl.GetTexImage(GL_TEXTURE_1D, 0, GL_RGBA, GL_FLOAT, out);
+  gl.End();
+  r.err("inside glBegin");
+}
+
 // --- 2. Random textured draws ---
 template <class GL>
 void drawCase(GL& gl, Rec<GL>& r, unsigned seed) {
@@ -277,6 +458,9 @@ int main(int argc, char** argv) {
   sf.floatBuffer = true;
   R.run("objects", s8, [&](auto& gl, auto& r) { objectsCase(gl, r); });
   R.run("objects", sf, [&](auto& gl, auto& r) { objectsCase(gl, r); });
+  R.run("proxies and copies", s8, [&](auto& gl, auto& r) { proxyCopyCase(gl, r); });
+  R.run("proxies and copies", sf, [&](auto& gl, auto& r) { proxyCopyCase(gl, r); });
+  R.run("glGetTexImage", s8, [&](auto& gl, auto& r) { getTexImageCase(gl, r); });
   for (unsigned seed = 1; seed <= 400; ++seed)
     R.run("draw seed " + std::to_string(seed), seed % 5 ? s8 : sf, [&](auto& gl, auto& r) { drawCase(gl, r, seed); });
   for (GLenum type : {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE})

@@ -207,8 +207,8 @@ bool drawSource(ContextImpl& c, DrawSource& s) {
   if (A[kTexCoordArray].enabled) s.tex = &A[kTexCoordArray];
   for (const ClientArray* a : {s.vertex, s.normal, s.color, s.secondary, s.edge, s.fog, s.tex}) {
     if (a && !readable(*a)) {
-      warnUnimplemented(a->pointer ? "array draws with a negative stride (drawn as nothing)"
-                                   : "array draws from a null client pointer (drawn as nothing)");
+      warnUnimplemented(a->pointer ? "array draws with a negative stride" : "array draws from a null client pointer",
+                        "the draw draws nothing");
       return false;
     }
   }
@@ -280,7 +280,8 @@ GLenum drawModeError(GLenum mode, bool& drawable) {
   drawable = mode <= GL_POLYGON;
   if (mode <= GL_POLYGON) return GL_NO_ERROR;
   if (mode >= GL_LINES_ADJACENCY && mode <= GL_TRIANGLE_STRIP_ADJACENCY) {
-    warnUnimplemented("drawing adjacency primitives (GL_LINES_ADJACENCY ... GL_TRIANGLE_STRIP_ADJACENCY)");
+    warnUnimplemented("drawing adjacency primitives (GL_LINES_ADJACENCY ... GL_TRIANGLE_STRIP_ADJACENCY)",
+                      "they draw nothing");
     return GL_NO_ERROR;
   }
   if (mode == GL_PATCHES) return GL_INVALID_OPERATION;
@@ -289,12 +290,12 @@ GLenum drawModeError(GLenum mode, bool& drawable) {
 
 bool tooMany(int64_t n) {
   if (n <= kMaxDrawVertices) return false;
-  warnUnimplemented("array draws of more than 16777216 vertices (skipped)");
+  warnUnimplemented("array draws of more than 16777216 vertices", "they are skipped");
   return true;
 }
 
 void warnPrimitiveRestart(ContextImpl& c) {
-  if (c.arrays.primitiveRestart) warnUnimplemented("GL_PRIMITIVE_RESTART_NV (ignored)");
+  if (c.arrays.primitiveRestart) warnUnimplemented("GL_PRIMITIVE_RESTART_NV", "it is ignored");
 }
 
 // Element k of an index array of `type` (GL_UNSIGNED_BYTE, _SHORT or _INT).
@@ -313,7 +314,7 @@ void drawIndexed(ContextImpl& c, GLenum mode, GLsizei count, GLenum type, const 
   DrawSource s;
   if (!drawSource(c, s)) return;
   if (!indices) {
-    warnUnimplemented("glDrawElements with null indices and no element buffer (drawn as nothing)");
+    warnUnimplemented("glDrawElements with null indices and no element buffer", "the draw draws nothing");
     return;
   }
   if (tooMany(count)) return;
@@ -483,7 +484,7 @@ bool setClientState(ContextImpl& c, GLenum cap, bool on) {
   if (on) {
     if (const char* name = capName(cap)) {
       std::string what = std::string("glEnableClientState(") + name + ")";
-      warnUnimplemented(what.c_str());
+      warnUnimplemented(what.c_str(), "the array is not read");
     }
   }
   return true;
@@ -653,8 +654,8 @@ void Context::exec_ArrayElement(GLint i) {
   if (i < 0) return;  // Mesa would read before the arrays
   for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kFogCoordArray, kEdgeFlagArray, kTexCoordArray, kVertexArray}) {
     if (A[k].enabled && !readable(A[k])) {
-      warnUnimplemented(A[k].pointer ? "glArrayElement with a negative stride (ignored)"
-                                     : "glArrayElement from a null client pointer (ignored)");
+      warnUnimplemented(A[k].pointer ? "glArrayElement with a negative stride" : "glArrayElement from a null client pointer",
+                        "the call is ignored");
       return;
     }
   }
@@ -682,7 +683,7 @@ void Context::exec_ArrayElement(GLint i) {
     EdgeFlag(*p ? GL_TRUE : GL_FALSE);
   }
   for (int k : {kNormalArray, kColorArray, kSecondaryColorArray, kTexCoordArray, kVertexArray})
-    if (A[k].enabled && packedType(A[k].type)) warnUnimplemented("glArrayElement with packed 2_10_10_10 arrays (skipped)");
+    if (A[k].enabled && packedType(A[k].type)) warnUnimplemented("glArrayElement with packed 2_10_10_10 arrays", "the element is skipped");
   if (A[kVertexArray].enabled && fetchElement(A[kVertexArray], i, false, v)) {
     switch (A[kVertexArray].size) {
       case 2: Vertex2f(v[0], v[1]); break;

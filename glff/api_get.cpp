@@ -289,7 +289,7 @@ bool lookup(Context& ctx, ContextImpl& c, GLenum pname, Value& out) {
   }
   if (knownUntracked(pname)) {
     const std::string what = "glGet(" + enumName(pname) + ")";
-    warnUnimplemented(what.c_str());
+    warnUnimplemented(what.c_str(), "it records GL_INVALID_ENUM");
   }
   c.setError(GL_INVALID_ENUM);
   return false;

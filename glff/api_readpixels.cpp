@@ -109,10 +109,7 @@ void Context::exec_ReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, G
   const PixelStore& ps = c.arrays.pack;
   const int n = componentsOf(format);
   const int bytes = type == GL_UNSIGNED_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
-  const int64_t rowPixels = ps.rowLength > 0 ? ps.rowLength : width;
   const int64_t elem = int64_t(n) * bytes;
-  int64_t rowStride = rowPixels * elem;
-  if (bytes < ps.alignment) rowStride = (rowStride + ps.alignment - 1) / ps.alignment * ps.alignment;
 
   // The part of the rectangle inside the framebuffer.
   const int64_t x0 = std::max<int64_t>(x, 0), y0 = std::max<int64_t>(y, 0);
@@ -120,16 +117,10 @@ void Context::exec_ReadPixels(GLint x, GLint y, GLsizei width, GLsizei height, G
   const int64_t y1 = std::min<int64_t>(int64_t(y) + height, fb.height);
   if (x0 >= x1 || y0 >= y1) return;
   // Only now: with nothing to write, pack offsets too large for any buffer (skip rows times a
-  // row length near 2^31) must not be computed at all. Where even 64 bits cannot hold the offset
-  // of the last row written, no memory could hold the buffer the pack state describes: nothing
-  // is written (Mesa's GLintptr arithmetic would wrap and write elsewhere).
-  int64_t skip = 0, lastRow = 0, offset = 0;
-  if (__builtin_mul_overflow(int64_t(ps.skipRows), rowStride, &skip) ||
-      __builtin_mul_overflow(y1 - 1 - int64_t(y), rowStride, &lastRow) ||
-      __builtin_add_overflow(skip, lastRow, &offset) ||
-      __builtin_add_overflow(offset, (int64_t(ps.skipPixels) + (x1 - x)) * elem, &offset))
-    return;
-  uint8_t* base = static_cast<uint8_t*>(pixels) + skip + int64_t(ps.skipPixels) * elem;
+  // row length near 2^31) must not be computed at all.
+  int64_t rowStride = 0, origin = 0;
+  if (!packLayout(ps, width, n, bytes, y1 - y, x1 - x, rowStride, origin)) return;
+  uint8_t* base = static_cast<uint8_t*>(pixels) + origin;
 
   auto store = [&](uint8_t* dst, const void* src) {
     if (ps.swapBytes && bytes > 1) {

@@ -74,10 +74,6 @@ bool validType(GLenum type) {
                       GL_UNSIGNED_INT_8_8_8_8_REV, GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV});
 }
 
-// A client image converted to what the texture stores: `w` x `h` texels of `base` (RGBA bytes, the
-// base format's expansion). Source groups become R, G, B, A with (0, 0, 0, 1) for what they lack and
-// luminance copied to R, G and B (GL 1.5 section 3.6.4); floats become bytes as Mesa's
-// _mesa_float_to_unorm does (clamp, then x * 255 rounded to even).
 // Whether the unpack state's offsets of a w x h image fit in 64 bits (skip rows times a row length
 // near 2^31 need not): where they do not, no memory could hold what the state describes.
 bool unpackAddressable(const PixelStore& ps, int w, int h, GLenum format, GLenum type) {
@@ -89,6 +85,23 @@ bool unpackAddressable(const PixelStore& ps, int w, int h, GLenum format, GLenum
          !__builtin_mul_overflow(int64_t(ps.skipPixels) + w, elem, &last) && !__builtin_add_overflow(skip, last, &last);
 }
 
+// An RGBA group as a texel of `base` stores it, the way the sampler sees it: R, G, B, A; R, G, B, 1;
+// L = R copied to R, G and B; A alone; I = R in all four (GL 1.5 table 3.15).
+void storeTexel(const uint8_t rgba[4], GLenum base, uint8_t t[4]) {
+  switch (base) {
+    case GL_RGBA: std::copy(rgba, rgba + 4, t); break;
+    case GL_RGB: t[0] = rgba[0], t[1] = rgba[1], t[2] = rgba[2], t[3] = 255; break;
+    case GL_LUMINANCE: t[0] = t[1] = t[2] = rgba[0], t[3] = 255; break;
+    case GL_LUMINANCE_ALPHA: t[0] = t[1] = t[2] = rgba[0], t[3] = rgba[3]; break;
+    case GL_ALPHA: t[0] = t[1] = t[2] = 0, t[3] = rgba[3]; break;
+    default: t[0] = t[1] = t[2] = t[3] = rgba[0]; break;  // GL_INTENSITY
+  }
+}
+
+// A client image converted to what the texture stores: `w` x `h` texels of `base` (RGBA bytes, the
+// base format's expansion). Source groups become R, G, B, A with (0, 0, 0, 1) for what they lack and
+// luminance copied to R, G and B (GL 1.5 section 3.6.4); floats become bytes as Mesa's
+// _mesa_float_to_unorm does (clamp, then x * 255 rounded to even).
 std::vector<uint8_t> unpackImage(const PixelStore& ps, int w, int h, GLenum format, GLenum type, const void* pixels,
                                  GLenum base) {
   std::vector<uint8_t> out(size_t(w) * size_t(h) * 4);
@@ -125,15 +138,7 @@ std::vector<uint8_t> unpackImage(const PixelStore& ps, int w, int h, GLenum form
         case GL_RGBA: for (int k = 0; k < 4; ++k) rgba[k] = channel(p, k); break;
         case GL_BGRA: rgba[2] = channel(p, 0), rgba[1] = channel(p, 1), rgba[0] = channel(p, 2), rgba[3] = channel(p, 3); break;
       }
-      uint8_t* t = &out[(size_t(y) * w + x) * 4];
-      switch (base) {
-        case GL_RGBA: std::copy(rgba, rgba + 4, t); break;
-        case GL_RGB: t[0] = rgba[0], t[1] = rgba[1], t[2] = rgba[2], t[3] = 255; break;
-        case GL_LUMINANCE: t[0] = t[1] = t[2] = rgba[0], t[3] = 255; break;
-        case GL_LUMINANCE_ALPHA: t[0] = t[1] = t[2] = rgba[0], t[3] = rgba[3]; break;
-        case GL_ALPHA: t[0] = t[1] = t[2] = 0, t[3] = rgba[3]; break;
-        default: t[0] = t[1] = t[2] = t[3] = rgba[0]; break;  // GL_INTENSITY
-      }
+      storeTexel(rgba, base, &out[(size_t(y) * w + x) * 4]);
     }
   }
   return out;
@@ -355,7 +360,6 @@ void generateMipmaps(TextureObject& t, int level) {
     TextureImage& dst = t.levels[l];
     dst.width = std::max(src.width / 2, 1);
     dst.height = std::max(src.height / 2, 1);
-    dst.border = 0;
     dst.internalFormat = base.internalFormat;
     dst.baseFormat = base.baseFormat;
     dst.rgba.assign(size_t(dst.width) * size_t(dst.height) * 4, 0);
@@ -369,12 +373,8 @@ void generateMipmaps(TextureObject& t, int level) {
         const float sc = (static_cast<float>(x) + 0.5f) / static_cast<float>(dst.width);
         int i0, i1, ws;
         mesa::linearTexels8(sc, src.width, false, false, i0, i1, ws);
-        uint8_t* out = &dst.rgba[(size_t(y) * size_t(dst.width) + size_t(x)) * 4];
-        for (int k = 0; k < 4; ++k) {
-          const int lower = mesa::lerp8(ws, at(i0, j0)[k], at(i1, j0)[k]);
-          const int upper = mesa::lerp8(ws, at(i0, j1)[k], at(i1, j1)[k]);
-          out[k] = static_cast<uint8_t>(mesa::lerp8(wt, lower, upper));
-        }
+        mesa::bilerp8(ws, wt, at(i0, j0), at(i1, j0), at(i0, j1), at(i1, j1),
+                      &dst.rgba[(size_t(y) * size_t(dst.width) + size_t(x)) * 4]);
       }
     }
   }
@@ -398,34 +398,34 @@ void texImage(ContextImpl& c, int dims, GLenum target, GLint level, GLint intern
     return c.setError(GL_INVALID_ENUM);
   }
   if (!unitZero(c, "textures on units other than 0")) return;
+  // texture_error_check's order, then _mesa_legal_texture_dimensions (the size with its border).
+  if (level < 0 || level >= kMaxTextureLevels) return c.setError(GL_INVALID_VALUE);
+  if (border < 0 || border > 1 || width < 0 || height < 0) return c.setError(GL_INVALID_VALUE);
+  if (!formatComponents(format) || !validType(type)) return c.setError(GL_INVALID_ENUM);
   bool eightBits = true;
   const GLenum base = baseFormatOf(internal, eightBits);
-  if (level < 0 || level >= kMaxTextureLevels) return c.setError(GL_INVALID_VALUE);
   if (!base) return c.setError(GL_INVALID_VALUE);
   const GLint rowBorder = dims == 1 ? 0 : border;
-  if (border < 0 || border > 1 || width < 2 * border || height < 2 * rowBorder) return c.setError(GL_INVALID_VALUE);
   const int w = width - 2 * border, h = height - 2 * rowBorder;
-  if (w > (kMaxTextureSize >> level) || h > (kMaxTextureSize >> level)) {
-    if (proxy) return;  // the proxy's image is left empty
-    return c.setError(GL_INVALID_VALUE);
-  }
-  if (!formatComponents(format)) return c.setError(GL_INVALID_ENUM);
-  if (!validType(type)) return c.setError(GL_INVALID_ENUM);
+  const bool dimensionsOK = w >= 0 && h >= 0 && w <= (kMaxTextureSize >> level) && h <= (kMaxTextureSize >> level);
   if (proxy) {
-    warnUnimplemented("proxy textures");
+    // A proxy level takes the fields the image would have, its border not stripped, or is
+    // cleared (8-bit texels of at most 16384 x 16384 always fit llvmpipe's 1 GiB limit).
+    ProxyImage& p = (dims == 1 ? c.textures.proxy1D : c.textures.proxy2D)[level];
+    p = dimensionsOK ? ProxyImage{width, dims == 1 ? 1 : height, border, internal, base} : ProxyImage{};
     return;
   }
+  if (!dimensionsOK) return c.setError(GL_INVALID_VALUE);
   if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) {
     warnUnimplemented(("glTexImage from " + enumName(type) + " data").c_str());
     return c.setError(GL_INVALID_OPERATION);
   }
-  if (!eightBits) warnUnimplemented("sized internal formats of other than 8 bits (stored with 8 bits per channel)");
+  if (!eightBits) warnUnimplemented("sized internal formats of other than 8 bits", "they are stored with 8 bits per channel");
   c.changed(GL_TEXTURE_BIT);
   TextureObject& obj = dims == 1 ? *c.textures.unit.bound1D : *c.textures.unit.bound2D;
   TextureImage& img = obj.levels[level];
   img.width = w;
   img.height = h;
-  img.border = border;
   img.internalFormat = internal;
   img.baseFormat = base;
   img.rgba.clear();
@@ -439,8 +439,200 @@ void texImage(ContextImpl& c, int dims, GLenum target, GLint level, GLint intern
       ps.skipRows += rowBorder;
     }
     if (unpackAddressable(ps, w, h, format, type)) img.rgba = unpackImage(ps, w, h, format, type, pixels, base);
-    else warnUnimplemented("texture unpack offsets beyond 64 bits (nothing read; the image is zeros)");
+    else warnUnimplemented("texture unpack offsets beyond 64 bits", "nothing is read; the image is zeros");
   }
+  generateMipmaps(obj, level);
+}
+
+// A texture image compiled into a list (save_TexImage1D/2D, save_TexSubImage1D/2D): unpacked at the
+// call with the unpack state then, into RGBA bytes, and replayed with default unpacking from them
+// as GL_RGBA; each base format takes from those groups what it would have taken from the original
+// ones (unpackImage's expansion), and a float is converted once, as at the call. A call that is an
+// error replays without pixels, for the same error at execution.
+// Returns whether the call ends there (compiled only, or a compile-time error).
+template <class Replay>
+bool compileTextureImage(ContextImpl& c, GLsizei width, GLsizei height, GLenum format, GLenum type, const GLvoid* pixels,
+                         Replay replay) {
+  if (!listRecording(c)) return false;
+  if (listInsideBeginEnd(c)) {
+    listCompileError(c, GL_INVALID_OPERATION);
+    return true;
+  }
+  const bool simple = formatComponents(format) && (type == GL_UNSIGNED_BYTE || type == GL_FLOAT) && pixels &&
+                      width > 0 && height > 0 && width <= kMaxTextureSize + 2 && height <= kMaxTextureSize + 2 &&
+                      unpackAddressable(c.arrays.unpack, width, height, format, type);
+  std::vector<uint8_t> rgba;
+  if (simple) rgba = unpackImage(c.arrays.unpack, width, height, format, type, pixels, GL_RGBA);
+  listRecord(c, [=, rgba = std::move(rgba)](Context& l) {
+    ContextImpl& lc = l.impl();
+    const PixelStore saved = lc.arrays.unpack;
+    lc.arrays.unpack = PixelStore{};
+    if (simple) replay(lc, GLenum(GL_RGBA), GLenum(GL_UNSIGNED_BYTE), static_cast<const void*>(rgba.data()));
+    else replay(lc, format, type, static_cast<const void*>(nullptr));
+    lc.arrays.unpack = saved;
+  });
+  return !listExecuteToo(c);
+}
+
+// glTexImage1D and glTexImage2D.
+void texImageEntry(ContextImpl& c, int dims, GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height,
+                   GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
+  if (compileTextureImage(c, width, height, format, type, pixels, [=](ContextImpl& lc, GLenum f, GLenum t, const void* p) {
+        texImageEntry(lc, dims, target, level, internal, width, height, border, f, t, p);
+      }))
+    return;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  texImage(c, dims, target, level, internal, width, height, border, format, type, pixels);
+}
+
+// glTexSubImage1D and glTexSubImage2D; a list keeps the pixels unpacked at the call.
+void texSubImage(ContextImpl& c, int dims, GLenum target, GLint level, GLint x, GLint y, GLsizei width,
+                 GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
+  if (compileTextureImage(c, width, height, format, type, pixels, [=](ContextImpl& lc, GLenum f, GLenum t, const void* p) {
+        texSubImage(lc, dims, target, level, x, y, width, height, f, t, p);
+      }))
+    return;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.flushVertices();
+  if (target != (dims == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D)) return c.setError(GL_INVALID_ENUM);
+  if (!unitZero(c, "textures on units other than 0")) return;
+  if (level < 0 || level >= kMaxTextureLevels) return c.setError(GL_INVALID_VALUE);
+  TextureObject& obj = dims == 1 ? *c.textures.unit.bound1D : *c.textures.unit.bound2D;
+  TextureImage& img = obj.levels[level];
+  if (!img.baseFormat) return c.setError(GL_INVALID_OPERATION);  // no image to update
+  if (!formatComponents(format) || !validType(type)) return c.setError(GL_INVALID_ENUM);
+  // The image has no border (st strips it at glTexImage, and Mesa's checks take border 0).
+  if (width < 0 || height < 0 || x < 0 || y < 0 || int64_t(x) + width > img.width || int64_t(y) + height > img.height)
+    return c.setError(GL_INVALID_VALUE);
+  if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) {
+    warnUnimplemented(("glTexSubImage from " + enumName(type) + " data").c_str());
+    return c.setError(GL_INVALID_OPERATION);
+  }
+  if (width == 0 || height == 0 || !pixels) return;
+  if (!unpackAddressable(c.arrays.unpack, width, height, format, type)) {
+    warnUnimplemented("texture unpack offsets beyond 64 bits", "nothing is read");
+    return;
+  }
+  c.changed(GL_TEXTURE_BIT);
+  if (img.rgba.empty()) img.rgba.assign(size_t(img.width) * size_t(img.height) * 4, 0);
+  const std::vector<uint8_t> sub = unpackImage(c.arrays.unpack, width, height, format, type, pixels, img.baseFormat);
+  for (int j = 0; j < height; ++j)
+    std::copy_n(&sub[size_t(j) * width * 4], size_t(width) * 4, &img.rgba[(size_t(y + j) * img.width + x) * 4]);
+  generateMipmaps(obj, level);
+}
+
+
+// --- Copies from the colour buffer (glCopyTexImage*, glCopyTexSubImage*) ---
+
+// The colour buffer's pixel at window (wx, wy) as llvmpipe's blit writes it into an 8-bit texture
+// (st_CopyTexSubImage's pipe->blit, nearest filter): a unorm8 buffer's bytes as they are, a float
+// buffer's values through the colour write's conversion.
+void readColorRGBA8(const Framebuffer& fb, int64_t wx, int64_t wy, uint8_t out[4]) {
+  const size_t pix = size_t(fb.height - 1 - wy) * size_t(fb.width) + size_t(wx);  // row 0 is the top
+  if (fb.storage == ColorStorage::Unorm8) {
+    std::memcpy(out, &fb.color8[pix * 4], 4);
+  } else {
+    for (int k = 0; k < 4; ++k) out[k] = mesa::floatToUnorm8(fb.colorF[pix * 4 + k]);
+  }
+}
+
+// The w x h pixels at window (x, y) into img's texels from (dx, dy), clipped to the framebuffer as
+// _mesa_clip_copytexsubimage clips (a texel whose pixel is outside keeps what it held), in 64 bits
+// where Mesa's int sums would overflow (x near INT_MAX: Mesa reads far outside the buffer).
+void copyColorToTexels(ContextImpl& c, TextureImage& img, int64_t dx, int64_t dy, int64_t x, int64_t y, int64_t w,
+                       int64_t h) {
+  const Framebuffer& fb = c.fb;
+  if (x < 0) dx -= x, w += x, x = 0;
+  if (y < 0) dy -= y, h += y, y = 0;
+  w = std::min<int64_t>(w, fb.width - x);
+  h = std::min<int64_t>(h, fb.height - y);
+  if (w <= 0 || h <= 0) return;
+  if (img.rgba.empty()) img.rgba.assign(size_t(img.width) * size_t(img.height) * 4, 0);
+  for (int64_t j = 0; j < h; ++j)
+    for (int64_t i = 0; i < w; ++i) {
+      uint8_t px[4];
+      readColorRGBA8(fb, x + i, y + j, px);
+      storeTexel(px, img.baseFormat, &img.rgba[(size_t(dy + j) * size_t(img.width) + size_t(dx + i)) * 4]);
+    }
+}
+
+// The target check of both copies (legal_texsubimage_target, no proxies): cube-map faces are not
+// implemented yet.
+bool copyTarget(ContextImpl& c, int dims, GLenum target) {
+  if (target == (dims == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D)) return unitZero(c, "textures on units other than 0");
+  if (dims == 2 && target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z) {
+    warnUnimplemented("cube map textures");
+    c.setError(GL_INVALID_OPERATION);
+    return false;
+  }
+  c.setError(GL_INVALID_ENUM);
+  return false;
+}
+
+bool depthFormat(GLint internal) {
+  return oneOf(static_cast<GLenum>(internal),
+               {GL_DEPTH_COMPONENT, GL_DEPTH_COMPONENT16, GL_DEPTH_COMPONENT24, GL_DEPTH_COMPONENT32});
+}
+
+// glCopyTexImage1D/2D (teximage.c copyteximage and copytexture_error_check, in their order): a new
+// image from the colour buffer; a border is stripped from the rectangle as from a client image.
+// Texels whose pixel lies outside the framebuffer are zeros in a new image, and keep their texels
+// where Mesa reuses the storage (can_avoid_reallocation: the same internal format and size).
+void copyTexImage(ContextImpl& c, int dims, GLenum target, GLint level, GLint internal, GLint x, GLint y,
+                  GLsizei width, GLsizei height, GLint border) {
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.flushVertices();
+  if (!copyTarget(c, dims, target)) return;
+  if (level < 0 || level >= kMaxTextureLevels) return c.setError(GL_INVALID_VALUE);
+  if (border < 0 || border > 1) return c.setError(GL_INVALID_VALUE);
+  if (internal >= 1 && internal <= 4) return c.setError(GL_INVALID_ENUM);
+  if (depthFormat(internal)) {
+    warnUnimplemented("depth textures (glCopyTexImage of GL_DEPTH_COMPONENT)");
+    return c.setError(GL_INVALID_OPERATION);
+  }
+  bool eightBits = true;
+  const GLenum base = baseFormatOf(internal, eightBits);
+  if (!base) return c.setError(GL_INVALID_ENUM);
+  // _mesa_legal_texture_dimensions: the size with its border, at most the level's maximum.
+  const int64_t maxSize = 2 * border + (kMaxTextureSize >> level);
+  const bool rows = dims == 2;
+  if (width < 2 * border || width > maxSize || (rows && (height < 2 * border || height > maxSize)))
+    return c.setError(GL_INVALID_VALUE);
+  if (!eightBits) warnUnimplemented("sized internal formats of other than 8 bits", "they are stored with 8 bits per channel");
+  const int w = width - 2 * border, h = rows ? height - 2 * border : 1;
+  c.changed(GL_TEXTURE_BIT);
+  TextureObject& obj = dims == 1 ? *c.textures.unit.bound1D : *c.textures.unit.bound2D;
+  TextureImage& img = obj.levels[level];
+  const bool reuse = border == 0 && img.internalFormat == internal && img.baseFormat && img.width == w && img.height == h;
+  if (!reuse) {
+    img.width = w;
+    img.height = h;
+    img.internalFormat = internal;
+    img.baseFormat = base;
+    img.rgba.clear();
+  }
+  if (w == 0 || h == 0) return;
+  if (img.rgba.empty()) img.rgba.assign(size_t(w) * size_t(h) * 4, 0);
+  copyColorToTexels(c, img, 0, 0, int64_t(x) + border, int64_t(y) + (rows ? border : 0), w, h);
+  generateMipmaps(obj, level);
+}
+
+// glCopyTexSubImage1D/2D (copy_texture_sub_image_err, copytexsubimage_error_check).
+void copyTexSubImage(ContextImpl& c, int dims, GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x,
+                     GLint y, GLsizei width, GLsizei height) {
+  GLFF_OUTSIDE_BEGIN_END(c);
+  c.flushVertices();
+  if (!copyTarget(c, dims, target)) return;
+  if (level < 0 || level >= kMaxTextureLevels) return c.setError(GL_INVALID_VALUE);
+  TextureObject& obj = dims == 1 ? *c.textures.unit.bound1D : *c.textures.unit.bound2D;
+  TextureImage& img = obj.levels[level];
+  if (!img.baseFormat) return c.setError(GL_INVALID_OPERATION);  // no image to update
+  if (width < 0 || height < 0 || xoffset < 0 || yoffset < 0 || int64_t(xoffset) + width > img.width ||
+      int64_t(yoffset) + height > img.height)
+    return c.setError(GL_INVALID_VALUE);
+  if (width == 0 || height == 0) return;
+  c.changed(GL_TEXTURE_BIT);
+  copyColorToTexels(c, img, xoffset, yoffset, x, y, width, height);
   generateMipmaps(obj, level);
 }
 
@@ -540,38 +732,12 @@ void Context::exec_ActiveTexture(GLenum unit) {
 void Context::exec_ClientActiveTexture(GLenum unit) {
   ContextImpl& c = *impl_;
   if (unit < GL_TEXTURE0 || unit >= GL_TEXTURE0 + 8) return c.setError(GL_INVALID_ENUM);
-  if (unit != GL_TEXTURE0) warnUnimplemented("texture coordinate arrays of units other than 0 (glClientActiveTexture)");
+  if (unit != GL_TEXTURE0) warnUnimplemented("texture coordinate arrays of units other than 0 (glClientActiveTexture)",
+                                           "their arrays are not read");
   c.textures.clientActiveUnit = unit;
 }
 
 // --- Images ---
-
-// glTexImage1D and glTexImage2D. In a list (save_TexImage1D/2D) the image is unpacked now and
-// replayed with default unpacking: as RGBA bytes, replayed as GL_RGBA, each base format takes from
-// them what it would have taken from the original groups (unpackImage's expansion), and a float was
-// converted once, as it would be at the call.
-void texImageEntry(ContextImpl& c, int dims, GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height,
-                   GLint border, GLenum format, GLenum type, const GLvoid* pixels) {
-  if (listRecording(c)) {
-    if (listInsideBeginEnd(c)) return listCompileError(c, GL_INVALID_OPERATION);
-    const bool simple = formatComponents(format) && (type == GL_UNSIGNED_BYTE || type == GL_FLOAT) && pixels &&
-                        width > 0 && height > 0 && width <= kMaxTextureSize + 2 && height <= kMaxTextureSize + 2 &&
-                        unpackAddressable(c.arrays.unpack, width, height, format, type);
-    std::vector<uint8_t> rgba;
-    if (simple) rgba = unpackImage(c.arrays.unpack, width, height, format, type, pixels, GL_RGBA);
-    listRecord(c, [=, rgba = std::move(rgba)](Context& x) {
-      ContextImpl& xc = x.impl();
-      const PixelStore saved = xc.arrays.unpack;
-      xc.arrays.unpack = PixelStore{};
-      if (simple) texImageEntry(xc, dims, target, level, internal, width, height, border, GL_RGBA, GL_UNSIGNED_BYTE, rgba.data());
-      else texImageEntry(xc, dims, target, level, internal, width, height, border, format, type, nullptr);
-      xc.arrays.unpack = saved;
-    });
-    if (!listExecuteToo(c)) return;
-  }
-  GLFF_OUTSIDE_BEGIN_END(c);
-  texImage(c, dims, target, level, internal, width, height, border, format, type, pixels);
-}
 
 void Context::exec_TexImage2D(GLenum target, GLint level, GLint internal, GLsizei width, GLsizei height, GLint border,
                               GLenum format, GLenum type, const GLvoid* pixels) {
@@ -582,48 +748,22 @@ void Context::exec_TexImage1D(GLenum target, GLint level, GLint internal, GLsize
   texImageEntry(*impl_, 1, target, level, internal, width, 1, border, format, type, pixels);
 }
 
-// glTexSubImage1D and glTexSubImage2D; a 1D image's border pads its row only.
-void texSubImage(ContextImpl& c, int dims, GLenum target, GLint level, GLint x, GLint y, GLsizei width,
-                 GLsizei height, GLenum format, GLenum type, const GLvoid* pixels) {
-  if (listRecording(c)) {
-    warnUnimplemented("glTexSubImage in a display list (ignored there)");
-    if (!listExecuteToo(c)) return;
-  }
-  GLFF_OUTSIDE_BEGIN_END(c);
-  c.flushVertices();
-  if (target != (dims == 1 ? GL_TEXTURE_1D : GL_TEXTURE_2D)) return c.setError(GL_INVALID_ENUM);
-  if (!unitZero(c, "textures on units other than 0")) return;
-  if (level < 0 || level >= kMaxTextureLevels) return c.setError(GL_INVALID_VALUE);
-  TextureObject& obj = dims == 1 ? *c.textures.unit.bound1D : *c.textures.unit.bound2D;
-  TextureImage& img = obj.levels[level];
-  const GLint rowBorder = dims == 1 ? 0 : img.border;
-  if (!img.baseFormat) return c.setError(GL_INVALID_OPERATION);  // no image to update
-  if (!formatComponents(format) || !validType(type)) return c.setError(GL_INVALID_ENUM);
-  // The border counts in the offsets (texsubimage_error_check against -border and width + border).
-  const int64_t x0 = int64_t(x) + img.border, y0 = int64_t(y) + rowBorder;
-  if (width < 0 || height < 0 || x < -img.border || y < -rowBorder || x0 + width > img.width + 2 * img.border ||
-      y0 + height > img.height + 2 * rowBorder)
-    return c.setError(GL_INVALID_VALUE);
-  if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) {
-    warnUnimplemented(("glTexSubImage from " + enumName(type) + " data").c_str());
-    return c.setError(GL_INVALID_OPERATION);
-  }
-  if (width == 0 || height == 0 || !pixels) return;
-  if (!unpackAddressable(c.arrays.unpack, width, height, format, type)) {
-    warnUnimplemented("texture unpack offsets beyond 64 bits (nothing read)");
-    return;
-  }
-  c.changed(GL_TEXTURE_BIT);
-  if (img.rgba.empty()) img.rgba.assign(size_t(img.width) * size_t(img.height) * 4, 0);
-  const std::vector<uint8_t> sub = unpackImage(c.arrays.unpack, width, height, format, type, pixels, img.baseFormat);
-  for (int j = 0; j < height; ++j)
-    for (int i = 0; i < width; ++i) {
-      // Texels of the stripped border are not stored.
-      const int64_t tx = x0 + i - img.border, ty = y0 + j - rowBorder;
-      if (tx < 0 || ty < 0 || tx >= img.width || ty >= img.height) continue;
-      std::copy_n(&sub[(size_t(j) * width + i) * 4], 4, &img.rgba[(size_t(ty) * img.width + tx) * 4]);
-    }
-  generateMipmaps(obj, level);
+// --- Copies from the colour buffer ---
+
+void Context::exec_CopyTexImage1D(GLenum target, GLint level, GLenum internal, GLint x, GLint y, GLsizei width,
+                                  GLint border) {
+  copyTexImage(*impl_, 1, target, level, static_cast<GLint>(internal), x, y, width, 1, border);
+}
+void Context::exec_CopyTexImage2D(GLenum target, GLint level, GLenum internal, GLint x, GLint y, GLsizei width,
+                                  GLsizei height, GLint border) {
+  copyTexImage(*impl_, 2, target, level, static_cast<GLint>(internal), x, y, width, height, border);
+}
+void Context::exec_CopyTexSubImage1D(GLenum target, GLint level, GLint xoffset, GLint x, GLint y, GLsizei width) {
+  copyTexSubImage(*impl_, 1, target, level, xoffset, 0, x, y, width, 1);
+}
+void Context::exec_CopyTexSubImage2D(GLenum target, GLint level, GLint xoffset, GLint yoffset, GLint x, GLint y,
+                                     GLsizei width, GLsizei height) {
+  copyTexSubImage(*impl_, 2, target, level, xoffset, yoffset, x, y, width, height);
 }
 
 void Context::exec_TexSubImage2D(GLenum target, GLint level, GLint x, GLint y, GLsizei width, GLsizei height,
@@ -683,24 +823,94 @@ void Context::exec_GetTexParameteriv(GLenum target, GLenum pname, GLint* params)
                                                   : lanes::Scalar::truncate(v[k]);  // (GLint) casts in texparam.c
 }
 
+// glGetTexImage (texgetimage.c: _mesa_GetTexImage's checks, get_tex_rgba_uncompressed): each texel
+// read out as RGBA by its base format, R, G, B, A; R, G, B, 1; L, 0, 0, 1; L, 0, 0, A; 0, 0, 0, A;
+// I, 0, 0, 1 (measured against OSMesa), then packed as glReadPixels packs (luminance is R alone
+// here, not a sum), bytes as stored or floats as x * (1 / 255).
+void Context::exec_GetTexImage(GLenum target, GLint level, GLenum format, GLenum type, GLvoid* pixels) {
+  ContextImpl& c = *impl_;
+  GLFF_OUTSIDE_BEGIN_END(c);
+  if (target == GL_TEXTURE_3D || (target >= GL_TEXTURE_CUBE_MAP_POSITIVE_X && target <= GL_TEXTURE_CUBE_MAP_NEGATIVE_Z)) {
+    warnUnimplemented("3D and cube-map textures");
+    return c.setError(GL_INVALID_OPERATION);
+  }
+  if (target != GL_TEXTURE_1D && target != GL_TEXTURE_2D) return c.setError(GL_INVALID_ENUM);
+  if (!unitZero(c, "textures on units other than 0")) return;
+  if (level < 0 || level >= kMaxTextureLevels) return c.setError(GL_INVALID_VALUE);
+  const bool depth = format == GL_DEPTH_COMPONENT || format == GL_DEPTH_STENCIL;
+  if ((!formatComponents(format) && !depth) || !validType(type)) return c.setError(GL_INVALID_ENUM);
+  const TextureImage& img = (*boundSlot(c, target))->levels[level];
+  if (!img.defined()) return;  // width 0: nothing to read, no error
+  if (depth) return c.setError(GL_INVALID_OPERATION);  // no depth textures: a colour image
+  if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) {
+    warnUnimplemented(("glGetTexImage into " + enumName(type) + " data").c_str());
+    return c.setError(GL_INVALID_OPERATION);
+  }
+  if (!pixels) return;
+  const PixelStore& ps = c.arrays.pack;
+  const int n = formatComponents(format), bytes = type == GL_FLOAT ? 4 : 1;
+  int64_t rowStride = 0, origin = 0;
+  if (!packLayout(ps, img.width, n, bytes, img.height, img.width, rowStride, origin)) return;
+  int sel[4] = {0, 1, 2, 3};  // the read-out RGBA components, in the order the format stores them
+  switch (format) {
+    case GL_RED: case GL_LUMINANCE: sel[0] = 0; break;
+    case GL_GREEN: sel[0] = 1; break;
+    case GL_BLUE: sel[0] = 2; break;
+    case GL_ALPHA: sel[0] = 3; break;
+    case GL_LUMINANCE_ALPHA: sel[1] = 3; break;
+    case GL_BGR: case GL_BGRA: sel[0] = 2, sel[2] = 0; break;
+  }
+  const GLenum base = img.baseFormat;
+  for (int y = 0; y < img.height; ++y) {
+    uint8_t* out = static_cast<uint8_t*>(pixels) + origin + y * rowStride;
+    for (int x = 0; x < img.width; ++x) {
+      uint8_t t[4] = {0, 0, 0, 0};  // an image specified without data reads as zeros
+      if (!img.rgba.empty()) std::memcpy(t, &img.rgba[(size_t(y) * size_t(img.width) + size_t(x)) * 4], 4);
+      uint8_t rgba[4] = {t[0], t[1], t[2], t[3]};
+      if (base == GL_LUMINANCE || base == GL_LUMINANCE_ALPHA || base == GL_INTENSITY) rgba[1] = rgba[2] = 0;
+      if (base == GL_LUMINANCE || base == GL_INTENSITY) rgba[3] = 255;
+      for (int k = 0; k < n; ++k, out += bytes) {
+        const uint8_t v = rgba[sel[k]];
+        if (type == GL_UNSIGNED_BYTE) {
+          *out = v;
+          continue;
+        }
+        const float f = mesa::texelToFloat(v);
+        uint8_t b[4];
+        std::memcpy(b, &f, 4);
+        if (ps.swapBytes) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
+        std::memcpy(out, b, 4);
+      }
+    }
+  }
+}
+
 void Context::exec_GetTexLevelParameteriv(GLenum target, GLint level, GLenum pname, GLint* params) {
   ContextImpl& c = *impl_;
   GLFF_OUTSIDE_BEGIN_END(c);
-  if (target != GL_TEXTURE_2D && target != GL_PROXY_TEXTURE_2D && target != GL_TEXTURE_1D && target != GL_TEXTURE_3D)
+  const bool proxy = target == GL_PROXY_TEXTURE_1D || target == GL_PROXY_TEXTURE_2D;
+  if (!proxy && target != GL_TEXTURE_2D && target != GL_TEXTURE_1D && target != GL_TEXTURE_3D)
     return c.setError(GL_INVALID_ENUM);
   if (level < 0 || level >= kMaxTextureLevels) return c.setError(GL_INVALID_VALUE);
-  std::shared_ptr<TextureObject>* slot = boundSlot(c, target == GL_PROXY_TEXTURE_2D ? GL_TEXTURE_2D : target);
-  const TextureImage& img = target == GL_PROXY_TEXTURE_2D ? TextureImage{} : (*slot)->levels[level];
+  // A level's fields: a real image's without its stripped border; a proxy's as glTexImage gave them.
+  ProxyImage img;
+  if (proxy) {
+    img = (target == GL_PROXY_TEXTURE_1D ? c.textures.proxy1D : c.textures.proxy2D)[level];
+  } else {
+    const TextureImage& t = (*boundSlot(c, target))->levels[level];
+    img = ProxyImage{t.width, t.height, 0, t.internalFormat, t.baseFormat};
+  }
   const bool has = img.baseFormat != 0;
   auto bits = [&](bool present) { return has && present ? 8 : 0; };
   const GLenum b = img.baseFormat;
   GLint v = 0;
   switch (pname) {
-    case GL_TEXTURE_WIDTH: v = has ? img.width + 2 * img.border : 0; break;
-    case GL_TEXTURE_HEIGHT: v = has ? img.height + 2 * img.border : 0; break;
+    case GL_TEXTURE_WIDTH: v = has ? img.width : 0; break;
+    case GL_TEXTURE_HEIGHT: v = has ? img.height : 0; break;
     case GL_TEXTURE_DEPTH: v = has ? 1 : 0; break;
     case GL_TEXTURE_BORDER: v = img.border; break;
-    case GL_TEXTURE_INTERNAL_FORMAT: v = has ? img.internalFormat : 1; break;
+    // An undefined level reads GL_RGBA (get_tex_level_parameter_image, GL 4.0's initial value).
+    case GL_TEXTURE_INTERNAL_FORMAT: v = has ? img.internalFormat : GL_RGBA; break;
     case GL_TEXTURE_RED_SIZE: case GL_TEXTURE_GREEN_SIZE: case GL_TEXTURE_BLUE_SIZE:
       v = bits(b == GL_RGB || b == GL_RGBA);
       break;

@@ -34,6 +34,26 @@ struct PixelStore {
   bool swapBytes = false, lsbFirst = false;
 };
 
+// Where the pack state puts an image `width` pixels wide of n components of `bytes` bytes each
+// (_mesa_image_row_stride, _mesa_image_address): the stride between rows and the byte offset of
+// pixel (0, 0). False where the end of pixel (cols - 1, rows - 1), the last one written, is past what
+// 64 bits hold (row length and skip rows near INT_MAX): no memory could hold the buffer such a state
+// describes, and nothing is written (Mesa's GLintptr arithmetic would wrap and write elsewhere).
+inline bool packLayout(const PixelStore& ps, int64_t width, int n, int bytes, int64_t rows, int64_t cols,
+                       int64_t& rowStride, int64_t& origin) {
+  const int64_t rowPixels = ps.rowLength > 0 ? ps.rowLength : width;
+  const int64_t elem = int64_t(n) * bytes;
+  rowStride = rowPixels * elem;
+  if (bytes < ps.alignment) rowStride = (rowStride + ps.alignment - 1) / ps.alignment * ps.alignment;
+  int64_t skip = 0, lastRow = 0, end = 0;
+  if (__builtin_mul_overflow(int64_t(ps.skipRows), rowStride, &skip) ||
+      __builtin_mul_overflow(rows - 1, rowStride, &lastRow) || __builtin_add_overflow(skip, lastRow, &end) ||
+      __builtin_add_overflow(end, (int64_t(ps.skipPixels) + cols) * elem, &end))
+    return false;
+  origin = skip + int64_t(ps.skipPixels) * elem;
+  return true;
+}
+
 enum ArrayIndex : int {
   kVertexArray, kNormalArray, kColorArray, kSecondaryColorArray, kEdgeFlagArray,
   kTexCoordArray,  // unit 0 (the only unit glff has)

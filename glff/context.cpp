@@ -96,8 +96,8 @@ void warnOnce(const std::string& message) {
   if (warned.insert(message).second) std::fprintf(stderr, "glff: warning: %s\n", message.c_str());
 }
 
-void warnUnimplemented(const char* name) {
-  warnOnce(std::string(name) + " is not implemented; it records GL_INVALID_OPERATION");
+void warnUnimplemented(const char* name, const char* consequence) {
+  warnOnce(std::string(name) + " is not implemented; " + consequence);
 }
 
 const char* precisionName(Precision p) {

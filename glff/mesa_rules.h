@@ -387,6 +387,16 @@ inline void linearTexels8(float s, int n, bool repeat, bool pot, int& i0, int& i
 // lp_build_lerp on 8-bit channels with 8-bit weights (pmulhrsw): a + ((w (b - a) + 128) >> 8).
 inline int lerp8(int w, int a, int b) { return (a + ((w * (b - a) + 128) >> 8)) & 255; }
 
+// The 8-bit bilinear filter of four RGBA texels: along s (a to b, c to d) by ws, then along t by wt
+// (lp_build_bilinear's order), for the sampler and for GL_GENERATE_MIPMAP's blit alike.
+inline void bilerp8(int ws, int wt, const uint8_t* a, const uint8_t* b, const uint8_t* c, const uint8_t* d,
+                    uint8_t out[4]) {
+  for (int k = 0; k < 4; ++k) {
+    const int lower = lerp8(ws, a[k], b[k]), upper = lerp8(ws, c[k], d[k]);
+    out[k] = static_cast<uint8_t>(lerp8(wt, lower, upper));
+  }
+}
+
 // The float sampler's linear texels and weight on one axis (lp_build_sample_wrap_linear); a texel
 // index outside [0, n) under GL_CLAMP reads the border colour.
 inline void linearTexelsFloat(float s, int n, GLenum wrap, bool pot, int& i0, int& i1, float& w) {

@@ -336,10 +336,10 @@ GLAPI GLboolean GLAPIENTRY OSMesaGetColorBuffer(OSMesaContext c, GLint* width, G
   return GL_TRUE;
 }
 
-GLAPI void GLAPIENTRY OSMesaColorClamp(GLboolean) { glff::warnUnimplemented("OSMesaColorClamp"); }
+GLAPI void GLAPIENTRY OSMesaColorClamp(GLboolean) { glff::warnUnimplemented("OSMesaColorClamp", "it is ignored"); }
 
 GLAPI void GLAPIENTRY OSMesaPostprocess(OSMesaContext, const char*, unsigned) {
-  glff::warnUnimplemented("OSMesaPostprocess");
+  glff::warnUnimplemented("OSMesaPostprocess", "it is ignored");
 }
 
 // Every gl* entry point forwards to the current context; with none current, it does nothing, as

@@ -290,6 +290,7 @@ template <bool Fma>
     return;
   }
   const int64_t step0 = e[0].dcdx * one, step1 = e[1].dcdx * one, step2 = e[2].dcdx * one;
+  LodCache lodCache;
   for (int py = by0; py < by1; ++py) {
     // The covered pixels of a row are one run (the triangle is convex): find where it starts and
     // ends by stepping the three edge functions, then shade the run.
@@ -341,7 +342,7 @@ template <bool Fma>
         const float stq[3] = {texPlanes[0].at<Fma>(fx, fy) * rw, texPlanes[1].at<Fma>(fx, fy) * rw,
                               texPlanes[2].at<Fma>(fx, fy) * rw};  // rw: this pixel's, computed above
         divideByQ(stq, st);
-        lod = pixelLod(rs.texture, x, py, coords);
+        lod = pixelLod(rs.texture, x, py, coords, lodCache);
       }
       shadeFragment<Fma>(rs, col, fogCoord, st, lod, f.color);
       writeFragment(rs, f);

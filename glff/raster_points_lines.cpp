@@ -20,7 +20,8 @@ struct LinePlane {
 // `stq(px, py, out)`: unit 0's interpolated s, t, q at any pixel (the quad's helper pixels too,
 // which choose its texture level as in triangles).
 template <class Stq>
-void shadeAndWrite(const RasterState& rs, int px, int py, float z, const float* color, float fogCoord, Stq stq) {
+void shadeAndWrite(const RasterState& rs, int px, int py, float z, const float* color, float fogCoord, Stq stq,
+                   LodCache& lodCache) {
   if (px < rs.x0 || px >= rs.x1 || py < rs.y0 || py >= rs.y1) return;
   if (rs.stippleLinesAndPoints && !rs.stippleKeeps(px, py)) return;
   Fragment f;
@@ -36,7 +37,7 @@ void shadeAndWrite(const RasterState& rs, int px, int py, float z, const float* 
       divideByQ(v, out);
     };
     coords(static_cast<float>(px), static_cast<float>(py), st);
-    lod = pixelLod(rs.texture, px, py, coords);
+    lod = pixelLod(rs.texture, px, py, coords, lodCache);
   }
   if (mesa::hostHasFma()) shadeFragment<true>(rs, color, fogCoord, st, lod, f.color);
   else shadeFragment<false>(rs, color, fogCoord, st, lod, f.color);
@@ -90,9 +91,10 @@ void rasterPoint(const RasterState& rs, const ClipVertex& v) {
   // clamps say otherwise.
   const float stq[3] = {(v.tex[0] * v.win[3]) * rw, (v.tex[1] * v.win[3]) * rw, (v.tex[3] * v.win[3]) * rw};
   auto pointStq = [&](float, float, float out[3]) { std::copy(stq, stq + 3, out); };
+  LodCache lodCache;
   for (int py = std::max(y0, rs.y0); py < std::min(y0 + iw, rs.y1); ++py)
     for (int px = std::max(x0, rs.x0); px < std::min(x0 + iw, rs.x1); ++px)
-      shadeAndWrite(rs, px, py, v.win[2], color, fogCoord, pointStq);
+      shadeAndWrite(rs, px, py, v.win[2], color, fogCoord, pointStq, lodCache);
 }
 
 void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v2) {
@@ -222,6 +224,7 @@ void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v
   const int bx1 = static_cast<int>(std::min<int64_t>(rs.x1, (maxX >> 8) + 1));
   const int by0 = static_cast<int>(std::max<int64_t>(rs.y0, minY >> 8));
   const int by1 = static_cast<int>(std::min<int64_t>(rs.y1, (maxY >> 8) + 1));
+  LodCache lodCache;
   for (int py = by0; py < by1; ++py) {
     for (int px = bx0; px < bx1; ++px) {
       bool inside = true;
@@ -240,7 +243,7 @@ void rasterLine(const RasterState& rs, const ClipVertex& v1, const ClipVertex& v
         const float r = 1.0f / wPlane.at(x, y);
         for (int k = 0; k < 3; ++k) out[k] = texPlanes[k].at(x, y) * r;
       };
-      shadeAndWrite(rs, px, py, zPlane.at(fx, fy), col, fogCoord, stq);
+      shadeAndWrite(rs, px, py, zPlane.at(fx, fy), col, fogCoord, stq, lodCache);
     }
   }
 }

@@ -20,9 +20,10 @@ constexpr int kMaxTextureLevels = 15;
 constexpr int kMaxTextureSize = 1 << (kMaxTextureLevels - 1);
 
 struct TextureImage {
-  int width = 0, height = 0;  // without the border (st strips borders: StripTextureBorder)
-  int border = 0;             // what glTexImage was given, for glGetTexLevelParameter
-  GLint internalFormat = 1;   // as given (GL 1.5 table 6.17's initial value is 1)
+  // Without the border: st strips it at glTexImage (StripTextureBorder), and the image then has
+  // border 0 for every later call and query.
+  int width = 0, height = 0;
+  GLint internalFormat = GL_RGBA;  // as given; an undefined level reads GL_RGBA
   GLenum baseFormat = 0;      // GL_RGBA, GL_RGB, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA, GL_INTENSITY
   // width x height texels, rows bottom up, RGBA as the sampler sees them; empty for an image
   // specified without data (its contents are undefined: glff samples zeros, and allocates nothing
@@ -41,6 +42,10 @@ struct TextureObject {
   float priority = 1.0f;
   float minLod = -1000.0f, maxLod = 1000.0f, lodBias = 0.0f;
   GLint baseLevel = 0, maxLevel = 1000;
+  // Mesa's _MaxLevel (texobj.c _mesa_test_texobj_completeness): set by the last completeness test
+  // at a draw that got past its early returns, stale after a return at MAX_LEVEL < BASE_LEVEL, where
+  // st's sampler view still ends at it (st_sampler_view.c last_level). Not a GL parameter.
+  int mesaMaxLevel = 0;
   bool generateMipmap = false;
   GLenum compareMode = GL_NONE, compareFunc = GL_LEQUAL, depthMode = GL_LUMINANCE;
   // The parameters glPushAttrib(GL_TEXTURE_BIT) saves (attrib.c copy_texture_attribs: the object's
@@ -84,11 +89,20 @@ struct TextureFrame {
   GLenum activeUnit = GL_TEXTURE0;
 };
 
+// A proxy target's level (teximage.c, its proxy branch): the fields glTexImage would give the image,
+// its border not stripped, and no texels; cleared where the image would not be accepted.
+struct ProxyImage {
+  int width = 0, height = 0, border = 0;
+  GLint internalFormat = GL_RGBA;
+  GLenum baseFormat = 0;
+};
+
 struct TextureState {
   std::map<GLuint, std::shared_ptr<TextureObject>> objects;  // names from glGenTextures / glBindTexture
   std::shared_ptr<TextureObject> default1D, default2D, default3D, defaultCube;
   TextureUnit unit;
   GLenum activeUnit = GL_TEXTURE0, clientActiveUnit = GL_TEXTURE0;
+  std::array<ProxyImage, kMaxTextureLevels> proxy1D, proxy2D;
   TextureState();
 };
 
@@ -109,6 +123,9 @@ struct TexLod {
 struct TextureDraw {
   bool enabled = false;        // the fragment program samples unit 0
   bool oneD = false;           // a 1D texture, stored as one row: t is not read
+  // A view without levels (MAX_LEVEL < BASE_LEVEL, a non-mipmap filter): sampled as the base
+  // level with every texel (0, 0, 0, 0); GL_CLAMP's border colour still blends in.
+  bool noLevels = false;
   const TextureImage* image = nullptr;  // the base level (the environment's base format, rho's size)
   std::array<const TextureImage*, kMaxTextureLevels> levels{};  // by level number, first to last
   int first = 0, last = 0;     // the view's levels: GL_TEXTURE_BASE_LEVEL to the last one sampled

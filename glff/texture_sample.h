@@ -5,6 +5,7 @@
 #pragma once
 
 #include <algorithm>
+#include <climits>
 
 #include "mesa_rules.h"
 #include "texture.h"
@@ -13,9 +14,9 @@ namespace glff {
 
 namespace texsample {
 
-inline const uint8_t* texel(const TextureImage& img, int i, int j) {
+inline const uint8_t* texel(const TextureDraw& td, const TextureImage& img, int i, int j) {
   static constexpr uint8_t kZero[4] = {0, 0, 0, 0};
-  if (img.rgba.empty()) return kZero;  // specified without data
+  if (img.rgba.empty() || td.noLevels) return kZero;  // specified without data, or a view without levels
   // Indices come from the wrap rules inside [0, n); the clamp only keeps NaN and infinite
   // coordinates (INT_MIN indices) inside the image.
   i = std::clamp(i, 0, img.width - 1);
@@ -27,18 +28,15 @@ inline const uint8_t* texel(const TextureImage& img, int i, int j) {
 inline void sample8(const TextureDraw& td, const TextureImage& img, GLenum filter, float s, float t, uint8_t out[4]) {
   const bool rs = td.wrapS == GL_REPEAT, rt = td.wrapT == GL_REPEAT;
   if (filter == GL_NEAREST) {
-    const uint8_t* p = texel(img, mesa::nearestTexel(s, img.width, rs, td.potS), mesa::nearestTexel(t, img.height, rt, td.potT));
+    const uint8_t* p = texel(td, img, mesa::nearestTexel(s, img.width, rs, td.potS), mesa::nearestTexel(t, img.height, rt, td.potT));
     std::copy(p, p + 4, out);
     return;
   }
   int i0, i1, ws, j0, j1, wt;
   mesa::linearTexels8(s, img.width, rs, td.potS, i0, i1, ws);
   mesa::linearTexels8(t, img.height, rt, td.potT, j0, j1, wt);
-  const uint8_t *a = texel(img, i0, j0), *b = texel(img, i1, j0), *cc = texel(img, i0, j1), *d = texel(img, i1, j1);
-  for (int c = 0; c < 4; ++c) {
-    const int lower = mesa::lerp8(ws, a[c], b[c]), upper = mesa::lerp8(ws, cc[c], d[c]);
-    out[c] = static_cast<uint8_t>(mesa::lerp8(wt, lower, upper));
-  }
+  mesa::bilerp8(ws, wt, texel(td, img, i0, j0), texel(td, img, i1, j0), texel(td, img, i0, j1), texel(td, img, i1, j1),
+                out);
 }
 
 // The float sampler (lp_build_sample_general) on one level, which GL_CLAMP on either axis selects.
@@ -50,7 +48,7 @@ inline void sampleFloat(const TextureDraw& td, const TextureImage& img, GLenum f
     // GL_CLAMP's nearest texel is GL_CLAMP_TO_EDGE's (lp_build_sample_wrap_nearest).
     const int i = mesa::nearestTexel(s, img.width, td.wrapS == GL_REPEAT, td.potS);
     const int j = mesa::nearestTexel(t, img.height, td.wrapT == GL_REPEAT, td.potT);
-    const uint8_t* p = texel(img, i, j);
+    const uint8_t* p = texel(td, img, i, j);
     for (int c = 0; c < 4; ++c) out[c] = mesa::texelToFloat(p[c]);
     return;
   }
@@ -68,7 +66,7 @@ inline void sampleFloat(const TextureDraw& td, const TextureImage& img, GLenum f
       std::copy(td.borderColor, td.borderColor + 4, v);
       return;
     }
-    const uint8_t* p = texel(img, i, j);
+    const uint8_t* p = texel(td, img, i, j);
     for (int c = 0; c < 4; ++c) v[c] = mesa::texelToFloat(p[c]);
   };
   float a[4], b[4], cc[4], d[4];
@@ -238,15 +236,24 @@ inline TexLod quadLod(const TextureDraw& td, const float tl[2], const float tr[2
   return q;
 }
 
+// The level choice of the last quad one primitive asked for: the pixels of a quad share it, and
+// the rasterizers visit them one after another.
+struct LodCache {
+  int qx = INT_MIN, qy = INT_MIN;
+  TexLod q;
+};
+
 // The level choice of pixel (x, y)'s quad (even coordinates, gallium rows), and for the float
 // sampler with two filters whether the quads of its 8-wide vector are minified. `coords(px, py, st)`
 // gives the divided coordinates at any pixel, helper pixels outside the primitive included, as
-// llvmpipe's fragment shader computes them for the whole quad.
+// llvmpipe's fragment shader computes them for the whole quad. `cache` belongs to one primitive.
 template <class Coords>
-inline TexLod pixelLod(const TextureDraw& td, int x, int y, Coords coords) {
+inline TexLod pixelLod(const TextureDraw& td, int x, int y, Coords coords, LodCache& cache) {
   TexLod q;
   q.level0 = q.level1 = td.first;
   if (!td.lodSelect) return q;
+  const int qx = x & ~1, qy = y & ~1;
+  if (qx == cache.qx && qy == cache.qy) return cache.q;
   auto quad = [&](int qx, int qy) {
     float tl[2], tr[2], bl[2];
     coords(static_cast<float>(qx), static_cast<float>(qy), tl);
@@ -254,7 +261,6 @@ inline TexLod pixelLod(const TextureDraw& td, int x, int y, Coords coords) {
     coords(static_cast<float>(qx), static_cast<float>(qy + 1), bl);
     return quadLod(td, tl, tr, bl);
   };
-  const int qx = x & ~1, qy = y & ~1;
   q = quad(qx, qy);
   q.pairAny = q.pairAll = q.minified;
   if (!td.aos && td.minFilter != td.filter) {
@@ -262,6 +268,7 @@ inline TexLod pixelLod(const TextureDraw& td, int x, int y, Coords coords) {
     q.pairAny = q.minified || other.minified;
     q.pairAll = q.minified && other.minified;
   }
+  cache.qx = qx, cache.qy = qy, cache.q = q;
   return q;
 }
 

@@ -76,31 +76,25 @@ namespace {
 // chains, same bits); only what the enabled modes read is computed.
 void texGenVertex(const DerivedState& ds, const VertexBatch& in, size_t i, float tc[4]) {
   const std::array<TexGenMode, 4>& mode = ds.texGen;
-  bool eye = false, normal = false, eyeHat = false;
-  for (TexGenMode m : mode) {
-    eye |= m == TexGenMode::EyeLinear || m == TexGenMode::SphereMap || m == TexGenMode::ReflectionMap;
-    normal |= m == TexGenMode::SphereMap || m == TexGenMode::ReflectionMap || m == TexGenMode::NormalMap;
-    eyeHat |= m == TexGenMode::SphereMap || m == TexGenMode::ReflectionMap;
-  }
   const float obj[4] = {in.x[i], in.y[i], in.z[i], in.w[i]};
   float e[4] = {}, n[3] = {}, u[3] = {};
-  if (eye) {
+  if (ds.texGenEyePosition) {
     // get_eye_position: the whole vec4, w too (EYE_LINEAR's DP4 reads it).
     const float* mv = ds.eyeFromObject->m;
     for (int r = 0; r < 4; ++r) e[r] = rowTransform(mv, r, obj[0], obj[1], obj[2], obj[3]);
   }
-  if (normal) {
+  if (ds.texGenNormal) {
     n[0] = in.nx[i], n[1] = in.ny[i], n[2] = in.nz[i];
     transformNormal<lanes::Scalar>(ds.normalRule, ds.eyeFromObject->inv, n);
   }
-  if (eyeHat) {
+  if (ds.texGenEyeDirection) {
     // get_eye_position_normalized (emit_normalize_vec3): eye * RSQ(DP3(eye, eye)).
     const float s = mesa::rsq(mesa::dp3(e, e));
     for (int c = 0; c < 3; ++c) u[c] = e[c] * s;
   }
   // build_reflect_texgen and build_sphere_texgen: r = u - 2 (n.u) n as -(2 n.u) * n + u.
   float refl[3] = {}, nu2 = 0;
-  if (eyeHat) {
+  if (ds.texGenEyeDirection) {
     nu2 = mesa::dp3(n, u);
     nu2 = nu2 + nu2;
     for (int c = 0; c < 3; ++c) refl[c] = mesa::mad(-nu2, n[c], u[c]);

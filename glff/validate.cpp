@@ -72,23 +72,37 @@ NormalRule normalRule(const Matrix& mv, bool eyeSpace, bool normalize, bool resc
   return r;
 }
 
-// _mesa_test_texobj_completeness for a 2D texture: the base level defined, and with a mipmap
-// minification filter every level down to 1x1 (or the max level), each half the one above, of the
-// same internal format.
-bool complete2D(const TextureObject& t) {
-  if (t.baseLevel >= kMaxTextureLevels || t.baseLevel > t.maxLevel) return false;
+// _mesa_test_texobj_completeness for a 1D or 2D texture, as the fragment program sees it, at a draw
+// with its target enabled (update_ff_texture_state).
+enum class Completeness { Incomplete, NoLevels, Complete };
+
+// Complete: the base level defined, and with a mipmap minification filter every level down to 1x1
+// (or the max level), each half the one above, of the same internal format. An incomplete texture
+// turns the unit off. MAX_LEVEL below BASE_LEVEL makes only the mipmap incomplete, and Mesa's test
+// returns before it updates _MaxLevel: with a non-mipmap filter the texture counts as complete, st's
+// sampler view runs from BASE_LEVEL to the stale _MaxLevel, and where that is below BASE_LEVEL
+// llvmpipe's view has no level: every texel (0, 0, 0, 0), GL_CLAMP's border colour still blended in
+// (measured in every environment and base format, and after a draw that left _MaxLevel higher).
+// The same early return skips the test for the base image, so with none st_finalize_texture works
+// on nothing and Mesa crashes at the draw: glff leaves the unit off (docs/robustness.md).
+Completeness completeness(TextureObject& t) {
+  if (t.baseLevel >= kMaxTextureLevels) return Completeness::Incomplete;
   const TextureImage& base = t.levels[t.baseLevel];
-  if (!base.defined()) return false;
-  if (t.minFilter == GL_NEAREST || t.minFilter == GL_LINEAR) return true;
+  const bool mipmapFilter = t.minFilter != GL_NEAREST && t.minFilter != GL_LINEAR;
+  if (!base.defined() || (t.baseLevel > t.maxLevel && mipmapFilter)) return Completeness::Incomplete;
+  if (t.baseLevel > t.maxLevel) return t.mesaMaxLevel < t.baseLevel ? Completeness::NoLevels : Completeness::Complete;
+  const int log2Size = std::bit_width(static_cast<unsigned>(std::max(base.width, base.height))) - 1;
+  t.mesaMaxLevel = std::min({t.maxLevel, t.baseLevel + log2Size, kMaxTextureLevels - 1});
+  if (!mipmapFilter) return Completeness::Complete;
   int w = base.width, h = base.height;
-  for (int level = t.baseLevel + 1; level <= std::min(t.maxLevel, kMaxTextureLevels - 1) && (w > 1 || h > 1); ++level) {
+  for (int level = t.baseLevel + 1; level <= t.mesaMaxLevel && (w > 1 || h > 1); ++level) {
     w = std::max(w / 2, 1);
     h = std::max(h / 2, 1);
     const TextureImage& img = t.levels[level];
-    if (img.width != w || img.height != h || img.internalFormat != base.internalFormat || img.border != base.border)
-      return false;
+    if (img.width != w || img.height != h || img.internalFormat != base.internalFormat)
+      return Completeness::Incomplete;
   }
-  return true;
+  return Completeness::Complete;
 }
 
 // What the fragment program samples on unit 0 (texstate.c update_texture_state): the enabled
@@ -108,6 +122,10 @@ void validateTexGen(const ContextImpl& ctx, DerivedState& out) {
     }
     std::memcpy(out.texGenPlane[j], g.mode == GL_OBJECT_LINEAR ? g.objectPlane : g.eyePlane, sizeof out.texGenPlane[j]);
     out.texGenOn = true;
+    const bool reflect = g.mode == GL_SPHERE_MAP || g.mode == GL_REFLECTION_MAP;
+    out.texGenEyePosition |= reflect || g.mode == GL_EYE_LINEAR;
+    out.texGenNormal |= reflect || g.mode == GL_NORMAL_MAP;
+    out.texGenEyeDirection |= reflect;
   }
 }
 
@@ -115,17 +133,20 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
   TextureDraw& td = out.texture;
   td = TextureDraw{};
   out.texGen = {};
-  out.texGenOn = false;
+  out.texGenOn = out.texGenEyePosition = out.texGenNormal = out.texGenEyeDirection = false;
   if (ctx.storedCap(GL_TEXTURE_3D) || ctx.storedCap(GL_TEXTURE_CUBE_MAP))
-    warnUnimplemented("3D and cube-map texturing (drawn with the 2D or 1D texture, or untextured)");
+    warnUnimplemented("3D and cube-map texturing", "drawn with the 2D or 1D texture, or untextured");
   // update_ff_texture_state takes the first enabled target, by priority (2D before 1D), whose
   // texture is complete; with none the unit is off (measured against OSMesa for every environment).
-  const TextureObject* chosen = nullptr;
-  if (ctx.storedCap(GL_TEXTURE_2D) && complete2D(*ctx.textures.unit.bound2D)) chosen = ctx.textures.unit.bound2D.get();
-  else if (ctx.storedCap(GL_TEXTURE_1D) && complete2D(*ctx.textures.unit.bound1D)) chosen = ctx.textures.unit.bound1D.get();
-  if (!chosen) return;
+  TextureObject* chosen = nullptr;
+  Completeness c = Completeness::Incomplete;
+  if (ctx.storedCap(GL_TEXTURE_2D)) c = completeness(*ctx.textures.unit.bound2D), chosen = ctx.textures.unit.bound2D.get();
+  if (c == Completeness::Incomplete && ctx.storedCap(GL_TEXTURE_1D))
+    c = completeness(*ctx.textures.unit.bound1D), chosen = ctx.textures.unit.bound1D.get();
+  if (c == Completeness::Incomplete) return;
   const TextureObject& t = *chosen;
   td.enabled = true;
+  td.noLevels = c == Completeness::NoLevels;
   td.oneD = chosen == ctx.textures.unit.bound1D.get();
   validateTexGen(ctx, out);
   td.envMode = ctx.textures.unit.envMode;
@@ -142,8 +163,9 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
   const TextureImage& base = t.levels[t.baseLevel];
   td.image = &base;
   td.first = t.baseLevel;
-  const int log2Size = std::bit_width(static_cast<unsigned>(std::max(base.width, base.height))) - 1;
-  td.last = std::min({t.maxLevel, td.first + log2Size, kMaxTextureLevels - 1});
+  // The view's last level; with MAX_LEVEL below BASE_LEVEL the filter is not a mipmap one, and only
+  // the base level is sampled.
+  td.last = t.baseLevel > t.maxLevel ? td.first : t.mesaMaxLevel;
   for (int l = td.first; l <= td.last; ++l) td.levels[l] = &t.levels[l];
   td.filter = t.magFilter;
   td.wrapS = t.wrapS;
@@ -171,7 +193,7 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
   if (td.last == 0 && td.maxLod > 0.0f) td.mipFilter = GL_NONE;
   td.lodSelect = td.mipFilter != GL_NONE || td.minFilter != td.filter;
   if (!oneOf(td.wrapS, {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE}) || !oneOf(td.wrapT, {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE}))
-    warnUnimplemented("GL_CLAMP_TO_BORDER and GL_MIRRORED_REPEAT (sampled as GL_CLAMP_TO_EDGE)");
+    warnUnimplemented("GL_CLAMP_TO_BORDER and GL_MIRRORED_REPEAT", "sampled as GL_CLAMP_TO_EDGE");
   // The border colour as the sampler sees it: clamped, then swizzled like a texel of the base
   // format (RGB: R, G, B, 1; L: R, R, R, 1; A: 0, 0, 0, A; I: R, R, R, R; LA: R, R, R, A).
   float b[4];
@@ -185,7 +207,7 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
   }
   std::copy(b, b + 4, td.borderColor);
   if (!oneOf(td.envMode, {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD}))
-    warnUnimplemented("GL_COMBINE texture environments (drawn as GL_MODULATE)");
+    warnUnimplemented("GL_COMBINE texture environments", "drawn as GL_MODULATE");
 }
 
 }  // namespace
@@ -225,8 +247,7 @@ void validate(ContextImpl& ctx, DerivedState& out) {
   key.enabled = L.enabled;
   // _mesa_update_tnl_spaces: texgen from eye coordinates or normals (TEXGEN_NEED_EYE_COORD) puts
   // the whole vertex program, lighting included, in eye space.
-  bool texGenEye = false;
-  for (TexGenMode m : out.texGen) texGenEye |= m != TexGenMode::None && m != TexGenMode::ObjectLinear;
+  const bool texGenEye = out.texGenEyePosition || out.texGenNormal;
   if (!L.enabled) {
     out.colorSum = false;  // GL_COLOR_SUM is not implemented yet; secondary colour only with lighting
     out.normalRule = normalRule(mv, texGenEye, L.normalize, L.rescaleNormal);

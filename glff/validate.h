@@ -108,6 +108,10 @@ struct DerivedState {
   std::array<TexGenMode, 4> texGen{};
   float texGenPlane[4][4] = {};  // the object or eye plane each linear mode takes
   bool texGenOn = false;
+  // What the modes read (ffvertex_prog.c build_texture_transform): the eye position (EYE_LINEAR,
+  // SPHERE_MAP, REFLECTION_MAP), the eye-space normal (SPHERE_MAP, REFLECTION_MAP, NORMAL_MAP), and
+  // the normalised eye position (SPHERE_MAP, REFLECTION_MAP).
+  bool texGenEyePosition = false, texGenNormal = false, texGenEyeDirection = false;
   // The normal lighting and texgen read (get_transformed_normal).
   NormalRule normalRule;
 };

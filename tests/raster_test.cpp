@@ -115,8 +115,12 @@ TEST(Raster, FanInsideTheViewportHasNoGapsOrOverlaps) {
         }
         const int k = y * kSize + x;
         ASSERT_LE(count[k], 1) << "seed " << seed << " pixel (" << x << ", " << y << ") drawn twice";
-        if (inside > 0.01) ASSERT_EQ(count[k], 1) << "seed " << seed << " gap at (" << x << ", " << y << ")";
-        if (inside < -0.01) ASSERT_EQ(count[k], 0) << "seed " << seed << " outside at (" << x << ", " << y << ")";
+        if (inside > 0.01) {
+          ASSERT_EQ(count[k], 1) << "seed " << seed << " gap at (" << x << ", " << y << ")";
+        }
+        if (inside < -0.01) {
+          ASSERT_EQ(count[k], 0) << "seed " << seed << " outside at (" << x << ", " << y << ")";
+        }
       }
   }
 }

@@ -403,5 +403,26 @@ TEST(Robustness, FramebufferTooLargeKeepsTheOldOne) {
   EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
 }
 
+// A texture whose GL_TEXTURE_MAX_LEVEL is below its base level, with a non-mipmap filter and no
+// image at the base level: Mesa's completeness test returns at MAX_LEVEL < BASE_LEVEL before it
+// looks for the base image, counts the texture complete, and llvmpipe crashes at the draw
+// (measured with OSMesa). glff leaves the unit off: the triangle has its own colour.
+TEST(Robustness, NoBaseImageBelowMaxLevelDrawsUntextured) {
+  Fb f;
+  const GLubyte texels[4] = {9, 9, 9, 9};
+  f.gl.TexImage2D(GL_TEXTURE_2D, 0, GL_RGBA, 1, 1, 0, GL_RGBA, GL_UNSIGNED_BYTE, texels);
+  f.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
+  f.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_BASE_LEVEL, 2);
+  f.gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAX_LEVEL, 1);
+  f.gl.Enable(GL_TEXTURE_2D);
+  f.triangle();
+  const auto px = f.rgba8();
+  const size_t centre = (4 * 8 + 4) * 4;
+  EXPECT_EQ(px[centre], 255);
+  EXPECT_EQ(px[centre + 1], 128);
+  EXPECT_EQ(px[centre + 2], 64);
+  EXPECT_EQ(err(f.gl), static_cast<GLenum>(GL_NO_ERROR));
+}
+
 }  // namespace
 }  // namespace glff

@@ -99,8 +99,9 @@ class Context {
 // The library's version, reported by glGetString(GL_RENDERER).
 const char* version();
 
-// Prints "glff: warning: <name> is not implemented ..." once per name per process.
-void warnUnimplemented(const char* name);
+// Prints "glff: warning: <name> is not implemented; <consequence>" once per name per process; the
+// consequence is what glff does instead (by default the GL error the entry point records).
+void warnUnimplemented(const char* name, const char* consequence = "it records GL_INVALID_OPERATION");
 // Prints "glff: warning: <message>" once per message per process.
 void warnOnce(const std::string& message);
 

@@ -703,7 +703,7 @@ class Fuzzer {
     static constexpr GLenum kGenModes[] = {GL_OBJECT_LINEAR, GL_EYE_LINEAR, GL_SPHERE_MAP, GL_REFLECTION_MAP,
                                            GL_NORMAL_MAP, GL_LINEAR};
     static constexpr GLenum kGenParams[] = {GL_TEXTURE_GEN_MODE, GL_OBJECT_PLANE, GL_EYE_PLANE, GL_TEXTURE_ENV_MODE};
-    switch (in_.byte() % 9) {
+    switch (in_.byte() % 10) {
       case 0: case 1: {
         const bool sub = in_.byte() % 4 == 0;
         const GLenum target = in_.e(kTargets);
@@ -798,7 +798,8 @@ class Fuzzer {
         gl.GetTexParameteriv(GL_TEXTURE_2D, in_.e(kParams), iv);
         const GLint level = in_.small(3);
         const GLenum pname = in_.byte() % 2 ? GLenum(GL_TEXTURE_WIDTH) : in_.anyEnum();
-        gl.GetTexLevelParameteriv(GL_TEXTURE_2D, level, pname, iv);
+        static constexpr GLenum kLevelTargets[] = {GL_TEXTURE_2D, GL_PROXY_TEXTURE_2D, GL_TEXTURE_1D, GL_PROXY_TEXTURE_1D};
+        gl.GetTexLevelParameteriv(in_.e(kLevelTargets), level, pname, iv);
         gl.GetTexEnvfv(GL_TEXTURE_ENV, GL_TEXTURE_ENV_COLOR, fv);
         break;
       }
@@ -826,6 +827,7 @@ class Fuzzer {
         }
         break;
       }
+      case 8: textureReadCopy(); break;
       default: {
         switch (in_.byte() % 3) {
           case 0: gl.MatrixMode(GL_TEXTURE); break;
@@ -1020,18 +1022,7 @@ class Fuzzer {
       case GL_RED: case GL_GREEN: case GL_BLUE: case GL_ALPHA: case GL_LUMINANCE: case GL_DEPTH_COMPONENT: n = 1; break;
       default: n = 0;
     }
-    const int s = type == GL_UNSIGNED_BYTE || type == GL_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
-    const glff::PixelStore& ps = impl().arrays.pack;
-    int64_t bytes = 0;
-    if (n > 0 && w > 0 && h > 0 && std::max({int64_t(ps.rowLength), int64_t(ps.skipRows), int64_t(ps.skipPixels),
-                                              int64_t(w), int64_t(h)}) > (1 << 20)) {
-      bytes = int64_t(1) << 40;
-    } else if (n > 0 && w > 0 && h > 0) {
-      const int64_t l = ps.rowLength > 0 ? ps.rowLength : w;
-      const int64_t a = ps.alignment;
-      const int64_t row = s >= a ? n * l * s : (s * n * l + a - 1) / a * a;
-      bytes = (int64_t(ps.skipRows) + h - 1) * row + (int64_t(ps.skipPixels) + w) * n * s;
-    }
+    const int64_t bytes = packedBytes(n, type, w, h);
     if (bytes > (1 << 20)) {  // a request too large to allocate here: only the null form
       gl.ReadPixels(x, y, w, h, format, type, nullptr);
       return;
@@ -1039,6 +1030,69 @@ class Fuzzer {
     Guarded<uint8_t> buf(static_cast<size_t>(bytes));
     gl.ReadPixels(x, y, w, h, format, type, in_.byte() % 8 == 0 ? nullptr : buf.data());
     buf.check("glReadPixels wrote outside its buffer");
+  }
+
+  // The bytes a w x h image of n components of `type` takes under the pack state, independently
+  // of glff's own arithmetic (GL 1.5 section 4.3.2); 2^40 for states no buffer here could hold.
+  int64_t packedBytes(int n, GLenum type, GLsizei w, GLsizei h) {
+    const int s = type == GL_UNSIGNED_BYTE || type == GL_BYTE ? 1 : type == GL_UNSIGNED_SHORT ? 2 : 4;
+    const glff::PixelStore& ps = impl().arrays.pack;
+    if (n <= 0 || w <= 0 || h <= 0) return 0;
+    if (std::max({int64_t(ps.rowLength), int64_t(ps.skipRows), int64_t(ps.skipPixels), int64_t(w), int64_t(h)}) > (1 << 20))
+      return int64_t(1) << 40;
+    const int64_t l = ps.rowLength > 0 ? ps.rowLength : w;
+    const int64_t a = ps.alignment;
+    const int64_t row = s >= a ? n * l * s : (s * n * l + a - 1) / a * a;
+    return (int64_t(ps.skipRows) + h - 1) * row + (int64_t(ps.skipPixels) + w) * n * s;
+  }
+
+  // glGetTexImage of the bound 1D or 2D texture's level into a buffer of exactly the size its
+  // image takes under the pack state; glCopyTexImage and glCopyTexSubImage from the framebuffer.
+  void textureReadCopy() {
+    Gl& gl = gl_;
+    static constexpr GLenum kGetFormats[] = {GL_RGBA, GL_RGB, GL_BGRA, GL_LUMINANCE, GL_LUMINANCE_ALPHA, GL_ALPHA,
+                                             GL_RED, GL_DEPTH_COMPONENT, GL_STENCIL_INDEX};
+    static constexpr GLenum kGetTypes[] = {GL_UNSIGNED_BYTE, GL_FLOAT, GL_UNSIGNED_SHORT, GL_RGBA};
+    static constexpr GLint kCopyInternal[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_INTENSITY,
+                                              GL_LUMINANCE_ALPHA, 3, GL_DEPTH_COMPONENT, GL_RGB5_A1, 0};
+    const bool oneD = in_.byte() % 4 == 0;
+    const GLenum target = oneD ? GLenum(GL_TEXTURE_1D) : GLenum(GL_TEXTURE_2D);
+    const GLint level = in_.byte() % 8 ? in_.small(3) : in_.i();
+    switch (in_.byte() % 3) {
+      case 0: {
+        const GLenum format = in_.e(kGetFormats), type = in_.e(kGetTypes);
+        const glff::TextureUnit& u = impl().textures.unit;
+        const glff::TextureImage* img = level >= 0 && level < glff::kMaxTextureLevels
+                                            ? &(oneD ? u.bound1D : u.bound2D)->levels[level] : nullptr;
+        const int n = format == GL_RGBA || format == GL_BGRA ? 4 : format == GL_RGB ? 3 : format == GL_LUMINANCE_ALPHA ? 2 : 1;
+        const int64_t bytes = img ? packedBytes(n, type, img->width, img->height) : 0;
+        if (bytes > (1 << 20)) {
+          gl.GetTexImage(target, level, format, type, nullptr);
+          break;
+        }
+        Guarded<uint8_t> buf(static_cast<size_t>(bytes));
+        gl.GetTexImage(in_.byte() % 8 ? target : in_.anyEnum(), level, format, type, in_.byte() % 8 == 0 ? nullptr : buf.data());
+        buf.check("glGetTexImage wrote outside its buffer");
+        break;
+      }
+      case 1: {
+        const GLint internal = in_.pick(kCopyInternal);
+        const GLint x = in_.byte() % 4 ? in_.small(80) - 16 : in_.i(), y = in_.byte() % 4 ? in_.small(80) - 16 : in_.i();
+        const GLsizei w = in_.byte() % 8 ? in_.small(40) : in_.i(), h = in_.byte() % 8 ? in_.small(40) : in_.i();
+        const GLint border = in_.byte() % 4 ? 0 : in_.small(3) - 1;
+        if (oneD) CALL(CopyTexImage1D, target, level, GLenum(internal), x, y, w, border);
+        else CALL(CopyTexImage2D, target, level, GLenum(internal), x, y, w, h, border);
+        break;
+      }
+      default: {
+        const GLint xo = in_.byte() % 4 ? in_.small(20) - 2 : in_.i(), yo = in_.byte() % 4 ? in_.small(20) - 2 : in_.i();
+        const GLint x = in_.byte() % 4 ? in_.small(80) - 16 : in_.i(), y = in_.byte() % 4 ? in_.small(80) - 16 : in_.i();
+        const GLsizei w = in_.byte() % 8 ? in_.small(40) : in_.i(), h = in_.byte() % 8 ? in_.small(40) : in_.i();
+        if (oneD) CALL(CopyTexSubImage1D, target, level, xo, x, y, w);
+        else CALL(CopyTexSubImage2D, target, level, xo, yo, x, y, w, h);
+        break;
+      }
+    }
   }
 
   void framebufferCall() {
