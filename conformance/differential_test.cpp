@@ -268,11 +268,14 @@ class Generator {
                                      GL_NEAREST_MIPMAP_LINEAR, GL_LINEAR_MIPMAP_LINEAR};
         const GLint f = mins[texPick(6)];
         const GLint g = texPick(2) ? GL_LINEAR : GL_NEAREST;
-        const GLint ws = std::array<GLint, 3>{GL_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP}[texPick(3)];
-        return CALL("TexParameter " + std::to_string(f) + " " + std::to_string(g) + " " + std::to_string(ws),
+        static const GLint wraps[] = {GL_REPEAT, GL_CLAMP_TO_EDGE, GL_CLAMP, GL_CLAMP_TO_BORDER, GL_MIRRORED_REPEAT};
+        const GLint ws = wraps[texPick(5)], wt = wraps[texPick(5)];
+        return CALL("TexParameter " + std::to_string(f) + " " + std::to_string(g) + " " + std::to_string(ws) + " " +
+                        std::to_string(wt),
                     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, f);
                     gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, g);
-                    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, ws));
+                    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, ws);
+                    gl.TexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, wt));
       }
       case 10: {
         // A whole mip chain (random contents per level), so that the mipmap filters have a complete

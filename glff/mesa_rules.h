@@ -361,6 +361,36 @@ inline int nearestTexel(float s, int n, bool repeat, bool pot) {
   return std::clamp(i, 0, n - 1);
 }
 
+// lp_build_round on a float (roundps, nearest even), without a libm call: NaN and magnitudes of
+// 2^23 and more are integers already.
+inline float roundEvenFloat(float x) {
+  constexpr float kTwo23 = 8388608.0f;
+  if (!(std::fabs(x) < kTwo23)) return x;
+  return std::copysign((std::fabs(x) + kTwo23) - kTwo23, x);
+}
+
+// GL_MIRRORED_REPEAT's fold (lp_build_coord_mirror, posOnly): |2 (s/2 - round(s/2))| in [0, 1],
+// then x86's max with 0, which turns NaN into 0.
+inline float mirrorCoord(float s) {
+  const float h = s * 0.5f;
+  const float f = h - roundEvenFloat(h);
+  const float m = std::fabs(f + f);
+  return m > 0.0f ? m : 0.0f;
+}
+
+// The float sampler's nearest texel on one axis (lp_build_sample_wrap_nearest): GL_REPEAT,
+// GL_CLAMP and GL_CLAMP_TO_EDGE as the 8-bit sampler's; GL_CLAMP_TO_BORDER floor(s * n) unclamped
+// (outside [0, n) the border colour); GL_MIRRORED_REPEAT the fold times n, truncated, at most n - 1.
+inline int nearestTexelFloat(float s, int n, GLenum wrap, bool pot) {
+  const float fn = static_cast<float>(n);
+  switch (wrap) {
+    case GL_CLAMP_TO_BORDER:
+      return lanes::Scalar::truncate(lanes::Scalar::floorClamped(std::clamp(s * fn, -2147483648.0f, 2147483520.0f)));
+    case GL_MIRRORED_REPEAT: return std::min(lanes::Scalar::truncate(mirrorCoord(s) * fn), n - 1);
+    default: return nearestTexel(s, n, wrap == GL_REPEAT, pot);
+  }
+}
+
 // The 8-bit sampler's linear texels and weight on one axis (lp_build_sample_wrap_linear_int):
 // i0, i1 and w in [0, 255], 8 fraction bits.
 inline void linearTexels8(float s, int n, bool repeat, bool pot, int& i0, int& i1, int& w) {
@@ -398,7 +428,7 @@ inline void bilerp8(int ws, int wt, const uint8_t* a, const uint8_t* b, const ui
 }
 
 // The float sampler's linear texels and weight on one axis (lp_build_sample_wrap_linear); a texel
-// index outside [0, n) under GL_CLAMP reads the border colour.
+// index outside [0, n) under GL_CLAMP or GL_CLAMP_TO_BORDER reads the border colour.
 inline void linearTexelsFloat(float s, int n, GLenum wrap, bool pot, int& i0, int& i1, float& w) {
   const float fn = static_cast<float>(n);
   float u;
@@ -411,6 +441,8 @@ inline void linearTexelsFloat(float s, int n, GLenum wrap, bool pot, int& i0, in
       u = pot ? s * fn - 0.5f
                         : (s - lanes::Scalar::floorClamped(std::clamp(s, -2147483648.0f, 2147483520.0f))) * fn - 0.5f;
       break;
+    case GL_CLAMP_TO_BORDER: u = s * fn - 0.5f; break;  // no clamp: outside, the border colour
+    case GL_MIRRORED_REPEAT: u = mirrorCoord(s) * fn - 0.5f; break;
     default: u = maxps(minps(s * fn, fn) - 0.5f, 0.0f); break;  // GL_CLAMP_TO_EDGE
   }
   const float f = lanes::Scalar::floorClamped(std::clamp(u, -2147483648.0f, 2147483520.0f));
@@ -424,8 +456,11 @@ inline void linearTexelsFloat(float s, int n, GLenum wrap, bool pot, int& i0, in
       if (u < 0.0f) i0 = n - 1;
       i1 = i0 + 1 >= n ? 0 : i0 + 1;
     }
-  } else if (wrap == GL_CLAMP) {
+  } else if (wrap == GL_CLAMP || wrap == GL_CLAMP_TO_BORDER) {
     i1 = i0 + 1;
+  } else if (wrap == GL_MIRRORED_REPEAT) {
+    i1 = std::min(i0 + 1, n - 1);
+    i0 = std::max(i0, 0);
   } else {
     i1 = std::min(i0 + 1, n - 1);
   }

@@ -39,17 +39,26 @@ inline void sample8(const TextureDraw& td, const TextureImage& img, GLenum filte
                 out);
 }
 
-// The float sampler (lp_build_sample_general) on one level, which GL_CLAMP on either axis selects.
+// The float sampler (lp_build_sample_general) on one level, which a wrap other than GL_REPEAT and
+// GL_CLAMP_TO_EDGE on either axis selects (lp_is_simple_wrap_mode).
 // `binary`: the linear filter with each weight made 0 or 1 (frac > 0.5), which the paired-quad rule
 // gives a quad that wants the nearest filter when its partner wants the linear one.
 inline void sampleFloat(const TextureDraw& td, const TextureImage& img, GLenum filter, bool binary, float s, float t,
                         float out[4]) {
+  // A texel outside the image (GL_CLAMP's linear filter, GL_CLAMP_TO_BORDER) is the border colour
+  // (lp_build_sample_texel_soa).
+  auto fetch = [&](int i, int j, float v[4]) {
+    if (i < 0 || i >= img.width || j < 0 || j >= img.height) {
+      std::copy(td.borderColor, td.borderColor + 4, v);
+      return;
+    }
+    const uint8_t* p = texel(td, img, i, j);
+    for (int c = 0; c < 4; ++c) v[c] = mesa::texelToFloat(p[c]);
+  };
   if (filter == GL_NEAREST && !binary) {
     // GL_CLAMP's nearest texel is GL_CLAMP_TO_EDGE's (lp_build_sample_wrap_nearest).
-    const int i = mesa::nearestTexel(s, img.width, td.wrapS == GL_REPEAT, td.potS);
-    const int j = mesa::nearestTexel(t, img.height, td.wrapT == GL_REPEAT, td.potT);
-    const uint8_t* p = texel(td, img, i, j);
-    for (int c = 0; c < 4; ++c) out[c] = mesa::texelToFloat(p[c]);
+    fetch(mesa::nearestTexelFloat(s, img.width, td.wrapS, td.potS), mesa::nearestTexelFloat(t, img.height, td.wrapT, td.potT),
+          out);
     return;
   }
   int i0, i1, j0, j1;
@@ -60,15 +69,6 @@ inline void sampleFloat(const TextureDraw& td, const TextureImage& img, GLenum f
     ws = ws > 0.5f ? 1.0f : 0.0f;
     wt = wt > 0.5f ? 1.0f : 0.0f;
   }
-  // A texel outside the image under GL_CLAMP is the border colour (lp_build_sample_texel_soa).
-  auto fetch = [&](int i, int j, float v[4]) {
-    if (i < 0 || i >= img.width || j < 0 || j >= img.height) {
-      std::copy(td.borderColor, td.borderColor + 4, v);
-      return;
-    }
-    const uint8_t* p = texel(td, img, i, j);
-    for (int c = 0; c < 4; ++c) v[c] = mesa::texelToFloat(p[c]);
-  };
   float a[4], b[4], cc[4], d[4];
   fetch(i0, j0, a);
   fetch(i1, j0, b);

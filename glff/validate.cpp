@@ -170,7 +170,8 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
   td.filter = t.magFilter;
   td.wrapS = t.wrapS;
   td.wrapT = td.oneD ? GL_CLAMP_TO_EDGE : t.wrapT;  // a 1D texture has no t axis (its one row)
-  td.aos = td.wrapS != GL_CLAMP && td.wrapT != GL_CLAMP;  // GL_CLAMP on an axis: the float sampler
+  // The 8-bit sampler takes GL_REPEAT and GL_CLAMP_TO_EDGE alone (lp_is_simple_wrap_mode).
+  td.aos = oneOf(td.wrapS, {GL_REPEAT, GL_CLAMP_TO_EDGE}) && oneOf(td.wrapT, {GL_REPEAT, GL_CLAMP_TO_EDGE});
   // The resource's level-0 size is the base level's times 2^base: a power of two where that is.
   td.potS = mesa::powerOfTwo(base.width);
   td.potT = mesa::powerOfTwo(base.height);
@@ -192,8 +193,6 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
   // lp_build_sample_soa_code: a view of level 0 alone samples without the mip filter.
   if (td.last == 0 && td.maxLod > 0.0f) td.mipFilter = GL_NONE;
   td.lodSelect = td.mipFilter != GL_NONE || td.minFilter != td.filter;
-  if (!oneOf(td.wrapS, {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE}) || !oneOf(td.wrapT, {GL_REPEAT, GL_CLAMP, GL_CLAMP_TO_EDGE}))
-    warnUnimplemented("GL_CLAMP_TO_BORDER and GL_MIRRORED_REPEAT", "sampled as GL_CLAMP_TO_EDGE");
   // The border colour as the sampler sees it: clamped, then swizzled like a texel of the base
   // format (RGB: R, G, B, 1; L: R, R, R, 1; A: 0, 0, 0, A; I: R, R, R, R; LA: R, R, R, A).
   float b[4];

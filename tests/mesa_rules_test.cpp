@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <random>
 
 #include "mesa_rules.h"
@@ -137,6 +138,30 @@ TEST(MesaRules, DepthOffsetOfAPlane) {
   EXPECT_EQ(saturate(-0.0f), 0.0f);
   EXPECT_FALSE(std::signbit(saturate(-0.0f)));
   EXPECT_EQ(saturate(1.5f), 1.0f);
+}
+
+// GL_MIRRORED_REPEAT's fold against the GL definition (GL 1.5 section 3.8.7: mirror(f) = f - floor(f)
+// on even integer parts, 1 - (f - floor(f)) on odd ones) in double, away from the ties where
+// llvmpipe's round-to-even and the definition may pick the other side of an integer.
+TEST(MesaRules, MirrorFoldMatchesTheGlDefinition) {
+  for (int k = -4000; k <= 4000; ++k) {
+    const double s = k * 0.00731 + 0.0001;
+    const double fl = std::floor(s), fr = s - fl;
+    const double expected = static_cast<long long>(fl) % 2 == 0 ? fr : 1.0 - fr;
+    EXPECT_NEAR(mesa::mirrorCoord(static_cast<float>(s)), expected, 1e-5) << s;
+  }
+  EXPECT_EQ(mesa::mirrorCoord(std::numeric_limits<float>::quiet_NaN()), 0.0f);
+  EXPECT_EQ(mesa::mirrorCoord(2.0f), 0.0f);
+  EXPECT_EQ(mesa::mirrorCoord(1.0f), 1.0f);
+  EXPECT_EQ(mesa::roundEvenFloat(2.5f), 2.0f);
+  EXPECT_EQ(mesa::roundEvenFloat(-3.5f), -4.0f);
+  EXPECT_EQ(mesa::roundEvenFloat(1e30f), 1e30f);
+  // Nearest texels: the fold truncated, at most n - 1; GL_CLAMP_TO_BORDER outside the image.
+  EXPECT_EQ(mesa::nearestTexelFloat(-0.1f, 4, GL_MIRRORED_REPEAT, true), 0);
+  EXPECT_EQ(mesa::nearestTexelFloat(1.0f, 4, GL_MIRRORED_REPEAT, true), 3);
+  EXPECT_EQ(mesa::nearestTexelFloat(1.3f, 4, GL_MIRRORED_REPEAT, true), 2);
+  EXPECT_EQ(mesa::nearestTexelFloat(-0.1f, 4, GL_CLAMP_TO_BORDER, true), -1);
+  EXPECT_EQ(mesa::nearestTexelFloat(1.0f, 4, GL_CLAMP_TO_BORDER, true), 4);
 }
 
 }  // namespace
