@@ -250,7 +250,7 @@ class Generator {
   // texgen, the texture matrix, and images copied from the framebuffer (32 x 32; rectangles partly
   // outside it too).
   Call texture() {
-    switch (texPick(13)) {
+    switch (texPick(14)) {
       case 0: {
         static const GLint internals[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_INTENSITY, GL_LUMINANCE_ALPHA, 3, 5};
         static const GLenum formats[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_BGRA, GL_LUMINANCE_ALPHA};
@@ -347,6 +347,26 @@ class Generator {
         return CALL("CopyTexSubImage2D " + std::to_string(xo) + "," + std::to_string(yo) + " from " + std::to_string(x) +
                         "," + std::to_string(y) + " " + std::to_string(w) + "x" + std::to_string(h),
                     gl.CopyTexSubImage2D(GL_TEXTURE_2D, 0, xo, yo, x, y, w, h));
+      }
+      case 13: {
+        // GL_COMBINE: a function for RGB or alpha, or one term's source or operand, or a scale
+        // (GL_ADD_SIGNED with the environment colour is a known difference: not drawn here).
+        static const GLint modes[] = {GL_REPLACE, GL_MODULATE, GL_ADD, GL_INTERPOLATE, GL_SUBTRACT, GL_DOT3_RGB,
+                                      GL_DOT3_RGBA, GL_MODULATE_ADD_ATI, GL_MODULATE_SUBTRACT_ATI};
+        static const GLint sources[] = {GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS, GL_ZERO, GL_ONE};
+        static const GLint operands[] = {GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA};
+        const uint32_t what = texPick(5), term = texPick(3);
+        GLenum pname = GL_TEXTURE_ENV_MODE;
+        GLint value = GL_COMBINE;
+        switch (what) {
+          case 0: pname = texPick(2) ? GL_COMBINE_RGB : GL_COMBINE_ALPHA, value = modes[texPick(9)]; break;
+          case 1: pname = (texPick(2) ? GL_SOURCE0_RGB : GL_SOURCE0_ALPHA) + term, value = sources[texPick(6)]; break;
+          case 2: pname = (texPick(2) ? GL_OPERAND0_RGB : GL_OPERAND0_ALPHA) + term, value = operands[texPick(4)]; break;
+          case 3: pname = texPick(2) ? GL_RGB_SCALE : GL_ALPHA_SCALE, value = 1 << texPick(3); break;
+          default: break;
+        }
+        return CALL("TexEnv combine " + std::to_string(pname) + " " + std::to_string(value),
+                    gl.TexEnvi(GL_TEXTURE_ENV, pname, value));
       }
       default: {
         // An affine texture matrix, the mode put back: a projective one (q = 0 somewhere) takes

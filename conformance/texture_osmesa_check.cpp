@@ -302,6 +302,55 @@ void getTexImageCase(GL& gl, Rec<GL>& r) {
   r.err("inside glBegin");
 }
 
+// --- 1d. GL_COMBINE's state: every parameter set, bad values, queries, GL_TEXTURE_BIT ---
+template <class GL>
+void combineStateCase(GL& gl, Rec<GL>& r) {
+  const GLenum pnames[] = {GL_TEXTURE_ENV_MODE, GL_COMBINE_RGB, GL_COMBINE_ALPHA, GL_SOURCE0_RGB, GL_SOURCE1_RGB,
+                           GL_SOURCE2_RGB, GL_SOURCE3_RGB_NV, GL_SOURCE0_ALPHA, GL_SOURCE1_ALPHA, GL_SOURCE2_ALPHA,
+                           GL_SOURCE3_ALPHA_NV, GL_OPERAND0_RGB, GL_OPERAND1_RGB, GL_OPERAND2_RGB, GL_OPERAND3_RGB_NV,
+                           GL_OPERAND0_ALPHA, GL_OPERAND1_ALPHA, GL_OPERAND2_ALPHA, GL_OPERAND3_ALPHA_NV, GL_RGB_SCALE,
+                           GL_ALPHA_SCALE};
+  auto dump = [&](const char* what) {
+    std::string line = std::string(what) + ":";
+    for (GLenum p : pnames) {
+      GLint iv[4] = {-7, -7, -7, -7};
+      GLfloat fv[4] = {-7, -7, -7, -7};
+      gl.GetTexEnviv(GL_TEXTURE_ENV, p, iv);
+      gl.GetTexEnvfv(GL_TEXTURE_ENV, p, fv);
+      line += " " + std::to_string(iv[0]) + "/" + std::to_string(fv[0]);
+    }
+    r.log.add(line);
+    r.err(what);
+  };
+  dump("defaults");
+  struct Set { GLenum pname; GLfloat value; };
+  const Set sets[] = {
+      {GL_TEXTURE_ENV_MODE, GL_COMBINE}, {GL_TEXTURE_ENV_MODE, GL_COMBINE4_NV}, {GL_COMBINE_RGB, GL_DOT3_RGBA},
+      {GL_COMBINE_ALPHA, GL_DOT3_RGB}, {GL_COMBINE_ALPHA, GL_MODULATE_SIGNED_ADD_ATI}, {GL_COMBINE_RGB, GL_BLEND},
+      {GL_SOURCE2_RGB, GL_TEXTURE7}, {GL_SOURCE1_ALPHA, GL_ONE}, {GL_SOURCE3_RGB_NV, GL_ZERO}, {GL_SOURCE0_RGB, GL_SRC_COLOR},
+      {GL_OPERAND1_RGB, GL_ONE_MINUS_SRC_ALPHA}, {GL_OPERAND2_ALPHA, GL_SRC_COLOR}, {GL_OPERAND3_ALPHA_NV, GL_ONE_MINUS_SRC_ALPHA},
+      {GL_RGB_SCALE, 4}, {GL_ALPHA_SCALE, 3}, {GL_ALPHA_SCALE, 2}, {GL_RGB_SCALE, 0.5f}, {GL_COMBINE_RGB + 100, GL_ADD},
+  };
+  for (const Set& x : sets) {
+    gl.TexEnvf(GL_TEXTURE_ENV, x.pname, x.value);
+    r.err(("set " + std::to_string(x.pname) + " " + std::to_string(x.value)).c_str());
+  }
+  dump("after the sets");
+  gl.PushAttrib(GL_TEXTURE_BIT);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_RGB, GL_SUBTRACT);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_SOURCE0_RGB, GL_CONSTANT);
+  gl.TexEnvf(GL_TEXTURE_ENV, GL_RGB_SCALE, 1);
+  gl.PopAttrib();
+  dump("after push, sets, pop");
+  gl.NewList(1, GL_COMPILE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_COMBINE_ALPHA, GL_INTERPOLATE);
+  gl.TexEnvi(GL_TEXTURE_ENV, GL_OPERAND0_RGB, GL_ONE_MINUS_SRC_COLOR);
+  gl.EndList();
+  dump("after compiling");
+  gl.CallList(1);
+  dump("after the list");
+}
+
 // --- 2. Random textured draws ---
 template <class GL>
 void drawCase(GL& gl, Rec<GL>& r, unsigned seed) {
@@ -461,6 +510,7 @@ int main(int argc, char** argv) {
   R.run("proxies and copies", s8, [&](auto& gl, auto& r) { proxyCopyCase(gl, r); });
   R.run("proxies and copies", sf, [&](auto& gl, auto& r) { proxyCopyCase(gl, r); });
   R.run("glGetTexImage", s8, [&](auto& gl, auto& r) { getTexImageCase(gl, r); });
+  R.run("combine state", s8, [&](auto& gl, auto& r) { combineStateCase(gl, r); });
   for (unsigned seed = 1; seed <= 400; ++seed)
     R.run("draw seed " + std::to_string(seed), seed % 5 ? s8 : sf, [&](auto& gl, auto& r) { drawCase(gl, r, seed); });
   for (GLenum type : {GL_SHORT, GL_INT, GL_FLOAT, GL_DOUBLE})

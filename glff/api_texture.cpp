@@ -245,21 +245,60 @@ void texEnv(ContextImpl& c, GLenum target, GLenum pname, const float* v) {
     return setState(c, GL_TEXTURE_BIT, c.textures.unit.lodBias, v[0]);
   if (target != GL_TEXTURE_ENV) return c.setError(GL_INVALID_ENUM);
   TextureUnit& u = c.textures.unit;
+  const GLenum e = static_cast<GLenum>(lanes::Scalar::truncate(v[0]));  // an enum as a float
+  Combine& k = u.combine;
   switch (pname) {
     case GL_TEXTURE_ENV_MODE: {
-      const GLenum mode = static_cast<GLenum>(lanes::Scalar::truncate(v[0]));
-      if (!oneOf(mode, {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD, GL_COMBINE})) return c.setError(GL_INVALID_ENUM);
-      return setState(c, GL_TEXTURE_BIT, u.envMode, mode);
+      if (!oneOf(e, {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD, GL_COMBINE, GL_COMBINE4_NV}))
+        return c.setError(GL_INVALID_ENUM);
+      return setState(c, GL_TEXTURE_BIT, u.envMode, e);
     }
     case GL_TEXTURE_ENV_COLOR:
       c.flushVertices();
       c.changed(GL_TEXTURE_BIT);
       // Queries and the fragment program see it clamped, with float buffers too (measured).
-      for (int k = 0; k < 4; ++k) u.envColor[k] = mesa::saturate(v[k]);
+      for (int i = 0; i < 4; ++i) u.envColor[i] = mesa::saturate(v[i]);
       return;
+    // texenv.c set_combiner_mode, set_combiner_source, set_combiner_operand, set_combiner_scale.
+    case GL_COMBINE_RGB: case GL_COMBINE_ALPHA: {
+      const bool dot3 = oneOf(e, {GL_DOT3_RGB, GL_DOT3_RGBA, GL_DOT3_RGB_EXT, GL_DOT3_RGBA_EXT});
+      if ((dot3 && pname != GL_COMBINE_RGB) ||
+          (!dot3 && !oneOf(e, {GL_REPLACE, GL_MODULATE, GL_ADD, GL_ADD_SIGNED, GL_INTERPOLATE, GL_SUBTRACT,
+                               GL_MODULATE_ADD_ATI, GL_MODULATE_SIGNED_ADD_ATI, GL_MODULATE_SUBTRACT_ATI})))
+        return c.setError(GL_INVALID_ENUM);
+      return setState(c, GL_TEXTURE_BIT, pname == GL_COMBINE_RGB ? k.modeRGB : k.modeA, e);
+    }
+    case GL_SOURCE0_RGB: case GL_SOURCE1_RGB: case GL_SOURCE2_RGB: case GL_SOURCE3_RGB_NV:
+    case GL_SOURCE0_ALPHA: case GL_SOURCE1_ALPHA: case GL_SOURCE2_ALPHA: case GL_SOURCE3_ALPHA_NV: {
+      if (!oneOf(e, {GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS, GL_ZERO, GL_ONE}) &&
+          !(e >= GL_TEXTURE0 && e < GL_TEXTURE0 + 8))
+        return c.setError(GL_INVALID_ENUM);
+      const bool alpha = pname >= GL_SOURCE0_ALPHA;
+      const int term = static_cast<int>(pname - (alpha ? GL_SOURCE0_ALPHA : GL_SOURCE0_RGB));
+      c.flushVertices();  // FLUSH_VERTICES even when the value does not change
+      c.changed(GL_TEXTURE_BIT);
+      (alpha ? k.sourceA : k.sourceRGB)[term] = e;
+      return;
+    }
+    case GL_OPERAND0_RGB: case GL_OPERAND1_RGB: case GL_OPERAND2_RGB: case GL_OPERAND3_RGB_NV:
+    case GL_OPERAND0_ALPHA: case GL_OPERAND1_ALPHA: case GL_OPERAND2_ALPHA: case GL_OPERAND3_ALPHA_NV: {
+      const bool alpha = pname >= GL_OPERAND0_ALPHA;
+      if (!oneOf(e, {GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA}) &&
+          (alpha || !oneOf(e, {GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR})))
+        return c.setError(GL_INVALID_ENUM);
+      const int term = static_cast<int>(pname - (alpha ? GL_OPERAND0_ALPHA : GL_OPERAND0_RGB));
+      c.flushVertices();
+      c.changed(GL_TEXTURE_BIT);
+      (alpha ? k.operandA : k.operandRGB)[term] = e;
+      return;
+    }
+    case GL_RGB_SCALE: case GL_ALPHA_SCALE: {
+      const int shift = v[0] == 1.0f ? 0 : v[0] == 2.0f ? 1 : v[0] == 4.0f ? 2 : -1;
+      if (shift < 0) return c.setError(GL_INVALID_VALUE);
+      return setState(c, GL_TEXTURE_BIT, pname == GL_RGB_SCALE ? k.shiftRGB : k.shiftA, shift);
+    }
   }
-  warnUnimplemented(("glTexEnv(" + enumName(pname) + ")").c_str());
-  c.setError(GL_INVALID_OPERATION);
+  c.setError(GL_INVALID_ENUM);
 }
 
 void getTexEnv(ContextImpl& c, GLenum target, GLenum pname, float* out) {
@@ -268,9 +307,26 @@ void getTexEnv(ContextImpl& c, GLenum target, GLenum pname, float* out) {
     return;
   }
   if (target != GL_TEXTURE_ENV) return c.setError(GL_INVALID_ENUM);
+  const Combine& k = c.textures.unit.combine;
   switch (pname) {
     case GL_TEXTURE_ENV_MODE: out[0] = float(c.textures.unit.envMode); return;
     case GL_TEXTURE_ENV_COLOR: std::copy(c.textures.unit.envColor, c.textures.unit.envColor + 4, out); return;
+    case GL_COMBINE_RGB: out[0] = float(k.modeRGB); return;
+    case GL_COMBINE_ALPHA: out[0] = float(k.modeA); return;
+    case GL_SOURCE0_RGB: case GL_SOURCE1_RGB: case GL_SOURCE2_RGB: case GL_SOURCE3_RGB_NV:
+      out[0] = float(k.sourceRGB[pname - GL_SOURCE0_RGB]);
+      return;
+    case GL_SOURCE0_ALPHA: case GL_SOURCE1_ALPHA: case GL_SOURCE2_ALPHA: case GL_SOURCE3_ALPHA_NV:
+      out[0] = float(k.sourceA[pname - GL_SOURCE0_ALPHA]);
+      return;
+    case GL_OPERAND0_RGB: case GL_OPERAND1_RGB: case GL_OPERAND2_RGB: case GL_OPERAND3_RGB_NV:
+      out[0] = float(k.operandRGB[pname - GL_OPERAND0_RGB]);
+      return;
+    case GL_OPERAND0_ALPHA: case GL_OPERAND1_ALPHA: case GL_OPERAND2_ALPHA: case GL_OPERAND3_ALPHA_NV:
+      out[0] = float(k.operandA[pname - GL_OPERAND0_ALPHA]);
+      return;
+    case GL_RGB_SCALE: out[0] = float(1 << k.shiftRGB); return;
+    case GL_ALPHA_SCALE: out[0] = float(1 << k.shiftA); return;
   }
   c.setError(GL_INVALID_ENUM);
 }
@@ -1064,6 +1120,7 @@ void popTextureGroup(ContextImpl& c, const TextureFrame& f) {
   TextureUnit& u = c.textures.unit;
   u.envMode = f.unit.envMode;
   std::copy(f.unit.envColor, f.unit.envColor + 4, u.envColor);
+  u.combine = f.unit.combine;
   u.lodBias = f.unit.lodBias;
   u.gen = f.unit.gen;
   for (int k = 0; k < 4; ++k) {

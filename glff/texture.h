@@ -70,9 +70,22 @@ struct TexGen {
 };
 
 // Texture unit 0: its bindings (the default objects are name 0), environment and texgen.
+// GL_COMBINE's state (ARB_texture_env_combine with the dot3, crossbar, ATI_texture_env_combine3 and
+// NV_texture_env_combine4 extensions llvmpipe exposes; texstate.c default_combine_state): per term
+// a source and an operand, for RGB and alpha, and the scales as shifts.
+struct Combine {
+  GLenum modeRGB = GL_MODULATE, modeA = GL_MODULATE;
+  std::array<GLenum, 4> sourceRGB{GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT, GL_CONSTANT};
+  std::array<GLenum, 4> sourceA{GL_TEXTURE, GL_PREVIOUS, GL_CONSTANT, GL_CONSTANT};
+  std::array<GLenum, 4> operandRGB{GL_SRC_COLOR, GL_SRC_COLOR, GL_SRC_ALPHA, GL_SRC_ALPHA};
+  std::array<GLenum, 4> operandA{GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA, GL_SRC_ALPHA};
+  int shiftRGB = 0, shiftA = 0;  // GL_RGB_SCALE and GL_ALPHA_SCALE are 1 << shift
+};
+
 struct TextureUnit {
   std::shared_ptr<TextureObject> bound1D, bound2D, bound3D, boundCube;
   GLenum envMode = GL_MODULATE;
+  Combine combine;
   float envColor[4] = {0, 0, 0, 0};  // clamped to [0, 1] when set
   float lodBias = 0.0f;  // GL_TEXTURE_FILTER_CONTROL's GL_TEXTURE_LOD_BIAS
   std::array<TexGen, 4> gen;  // s, t, r, q; the planes of s and t start as (1,0,0,0) and (0,1,0,0)
@@ -144,6 +157,7 @@ struct TextureDraw {
   float borderColor[4] = {};   // clamped to [0, 1], swizzled by the base format as the sampler sees it
   GLenum envMode = GL_MODULATE;
   float envColor[4] = {};
+  Combine combine;  // with GL_COMBINE or GL_COMBINE4_NV
 };
 
 }  // namespace glff

@@ -141,6 +141,101 @@ inline void sample(const TextureDraw& td, const TexLod& q, float s, float t, flo
 
 // The texture environment (texenv.c calculate_derived_texenv, ff_fragment_shader.cpp emit_combine):
 // plain float operations, no clamp. `col` is the primary colour, replaced by the result.
+// GL_COMBINE and GL_COMBINE4_NV on unit 0, as ff_fragment_shader.cpp's emit_texenv builds them
+// (emit_combine, emit_combine_source): each term a source (the texel, the environment colour, the
+// primary colour, which is also the previous unit's result on unit 0, zero or one) through its
+// operand; the function in the same operations, unfused; the sum saturated for the functions that
+// need it (need_saturate) unless a scale follows, which then saturates.
+inline float combineTerm(GLenum source, GLenum operand, const float tex[4], const float env[4], const float prev[4],
+                         int c) {
+  float v[4] = {0, 0, 0, 0};
+  switch (source) {
+    case GL_TEXTURE: case GL_TEXTURE0: std::copy(tex, tex + 4, v); break;
+    case GL_CONSTANT: std::copy(env, env + 4, v); break;
+    case GL_PRIMARY_COLOR: case GL_PREVIOUS: std::copy(prev, prev + 4, v); break;
+    case GL_ONE: v[0] = v[1] = v[2] = v[3] = 1.0f; break;
+    default: break;  // GL_ZERO, and other units' textures (not implemented: validate warns)
+  }
+  switch (operand) {
+    case GL_ONE_MINUS_SRC_COLOR: return 1.0f - v[c];
+    case GL_SRC_ALPHA: return v[3];
+    case GL_ONE_MINUS_SRC_ALPHA: return 1.0f - v[3];
+    default: return v[c];  // GL_SRC_COLOR
+  }
+}
+
+inline bool combineSaturates(GLenum mode) { return mode != GL_REPLACE && mode != GL_MODULATE && mode != GL_INTERPOLATE; }
+
+// How many terms a function reads (texstate.c _NumArgsRGB): GL_COMBINE4_NV's sums of products four.
+inline int combineTerms(GLenum mode, bool combine4) {
+  if (mode == GL_REPLACE) return 1;
+  return combine4 && (mode == GL_ADD || mode == GL_ADD_SIGNED) ? 4 : 3;
+}
+
+// One channel of a combine function over its terms a[0..3].
+inline float combineFunction(GLenum mode, bool combine4, const float a[4]) {
+  switch (mode) {
+    case GL_REPLACE: return a[0];
+    case GL_MODULATE: return a[0] * a[1];
+    case GL_ADD: return combine4 ? a[0] * a[1] + a[2] * a[3] : a[0] + a[1];
+    // a0 + (a1 - 0.5), as measured with a texel and a colour either way round; with the environment
+    // colour as a term neither this nor another order matches (docs/known-differences.md).
+    case GL_ADD_SIGNED: return combine4 ? (a[0] * a[1] + a[2] * a[3]) + -0.5f : a[0] + (a[1] + -0.5f);
+    case GL_INTERPOLATE: return a[0] * a[2] + a[1] * (1.0f - a[2]);
+    case GL_SUBTRACT: return a[0] - a[1];
+    case GL_MODULATE_ADD_ATI: return a[0] * a[2] + a[1];
+    case GL_MODULATE_SIGNED_ADD_ATI: return (a[0] * a[2] + a[1]) + -0.5f;
+    default: return a[0] * a[2] - a[1];  // GL_MODULATE_SUBTRACT_ATI
+  }
+}
+
+inline void combine(const TextureDraw& td, const float tex[4], float col[4]) {
+  const Combine& k = td.combine;
+  const bool combine4 = td.envMode == GL_COMBINE4_NV;
+  const float* env = td.envColor;
+  float prev[4];
+  std::copy(col, col + 4, prev);
+  const bool dot3 = k.modeRGB == GL_DOT3_RGB || k.modeRGB == GL_DOT3_RGBA || k.modeRGB == GL_DOT3_RGB_EXT ||
+                    k.modeRGB == GL_DOT3_RGBA_EXT;
+  const bool dot3Alpha = k.modeRGB == GL_DOT3_RGBA || k.modeRGB == GL_DOT3_RGBA_EXT;
+  // The EXT dot3 modes ignore GL_RGB_SCALE, and GL_DOT3_RGBA_EXT GL_ALPHA_SCALE too.
+  const int shiftRGB = k.modeRGB == GL_DOT3_RGB_EXT || k.modeRGB == GL_DOT3_RGBA_EXT ? 0 : k.shiftRGB;
+  const int shiftA = k.modeRGB == GL_DOT3_RGBA_EXT ? 0 : k.shiftA;
+  float out[4];
+  if (dot3) {
+    // 4 ((a0 - 0.5) . (a1 - 0.5)) as (a * 2 + -1) . (b * 2 + -1) over x, y, z; NIR lowers the dot
+    // product to x's product and two fused multiply-adds (measured: the unfused sums differ).
+    float d[2][3];
+    for (int t = 0; t < 2; ++t)
+      for (int c = 0; c < 3; ++c) d[t][c] = combineTerm(k.sourceRGB[t], k.operandRGB[t], tex, env, prev, c) * 2.0f + -1.0f;
+    float dot = mesa::fmuladd(d[0][2], d[1][2], mesa::fmuladd(d[0][1], d[1][1], d[0][0] * d[1][0]));
+    if (shiftRGB == 0) dot = mesa::saturate(dot);
+    out[0] = out[1] = out[2] = dot;
+    if (dot3Alpha) out[3] = dot;
+  } else {
+    const int n = combineTerms(k.modeRGB, combine4);
+    for (int c = 0; c < 3; ++c) {
+      float a[4] = {};
+      for (int t = 0; t < n; ++t) a[t] = combineTerm(k.sourceRGB[t], k.operandRGB[t], tex, env, prev, c);
+      out[c] = combineFunction(k.modeRGB, combine4, a);
+      if (shiftRGB == 0 && combineSaturates(k.modeRGB)) out[c] = mesa::saturate(out[c]);
+    }
+  }
+  if (!dot3Alpha) {
+    const int n = combineTerms(k.modeA, combine4);
+    float a[4] = {};
+    for (int t = 0; t < n; ++t) a[t] = combineTerm(k.sourceA[t], k.operandA[t], tex, env, prev, 3);
+    out[3] = combineFunction(k.modeA, combine4, a);
+    if (shiftA == 0 && combineSaturates(k.modeA)) out[3] = mesa::saturate(out[3]);
+  }
+  if (shiftRGB || shiftA) {
+    const float sRGB = static_cast<float>(1 << shiftRGB), sA = static_cast<float>(1 << shiftA);
+    for (int c = 0; c < 3; ++c) out[c] = mesa::saturate(out[c] * sRGB);
+    out[3] = mesa::saturate(out[3] * sA);
+  }
+  std::copy(out, out + 4, col);
+}
+
 inline void environment(const TextureDraw& td, const float tex[4], float col[4]) {
   const GLenum base = td.image->baseFormat;
   const bool rgbFromTex = base == GL_RGBA || base == GL_RGB || base == GL_LUMINANCE || base == GL_LUMINANCE_ALPHA ||
@@ -172,7 +267,8 @@ inline void environment(const TextureDraw& td, const float tex[4], float col[4])
       if (base == GL_INTENSITY) col[3] = mesa::saturate(col[3] + tex[3]);
       else if (alphaFromTex) col[3] = col[3] * tex[3];
       return;
-    default:  // GL_MODULATE (and GL_COMBINE, which warns)
+    case GL_COMBINE: case GL_COMBINE4_NV: combine(td, tex, col); return;
+    default:  // GL_MODULATE
       if (rgbFromTex)
         for (int c = 0; c < 3; ++c) col[c] = tex[c] * col[c];
       if (alphaFromTex) col[3] = tex[3] * col[3];

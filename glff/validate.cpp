@@ -205,8 +205,11 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
     case GL_LUMINANCE_ALPHA: b[1] = b[2] = b[0]; break;
   }
   std::copy(b, b + 4, td.borderColor);
-  if (!oneOf(td.envMode, {GL_MODULATE, GL_REPLACE, GL_DECAL, GL_BLEND, GL_ADD}))
-    warnUnimplemented("GL_COMBINE texture environments", "drawn as GL_MODULATE");
+  td.combine = ctx.textures.unit.combine;
+  for (const auto* sources : {&td.combine.sourceRGB, &td.combine.sourceA})
+    for (GLenum src : *sources)
+      if (src > GL_TEXTURE0 && src < GL_TEXTURE0 + 8)
+        warnUnimplemented("GL_COMBINE sources from texture units other than 0", "they read as zero");
 }
 
 }  // namespace
