@@ -349,10 +349,9 @@ class Generator {
                     gl.CopyTexSubImage2D(GL_TEXTURE_2D, 0, xo, yo, x, y, w, h));
       }
       case 13: {
-        // GL_COMBINE: a function for RGB or alpha, or one term's source or operand, or a scale
-        // (GL_ADD_SIGNED with the environment colour is a known difference: not drawn here).
-        static const GLint modes[] = {GL_REPLACE, GL_MODULATE, GL_ADD, GL_INTERPOLATE, GL_SUBTRACT, GL_DOT3_RGB,
-                                      GL_DOT3_RGBA, GL_MODULATE_ADD_ATI, GL_MODULATE_SUBTRACT_ATI};
+        // GL_COMBINE: a function for RGB or alpha, or one term's source or operand, or a scale.
+        static const GLint modes[] = {GL_REPLACE, GL_MODULATE, GL_ADD, GL_ADD_SIGNED, GL_SUBTRACT, GL_DOT3_RGB,
+                                      GL_DOT3_RGBA, GL_MODULATE_ADD_ATI, GL_INTERPOLATE};
         static const GLint sources[] = {GL_TEXTURE, GL_CONSTANT, GL_PRIMARY_COLOR, GL_PREVIOUS, GL_ZERO, GL_ONE};
         static const GLint operands[] = {GL_SRC_COLOR, GL_ONE_MINUS_SRC_COLOR, GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA};
         const uint32_t what = texPick(5), term = texPick(3);

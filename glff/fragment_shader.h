@@ -18,7 +18,7 @@ template <bool Fma>
 inline void shadeFragment(const RasterState& rs, const float* col, float fogCoord, const float* st, const TexLod& lod,
                           float out[4]) {
   for (int c = 0; c < 4; ++c) out[c] = col[c];
-  if (rs.texture.enabled) textureFragment(rs.texture, st, lod, out);
+  if (rs.texture.enabled) textureFragment(rs.texture, st, lod, out, rs.constantColor);
   if (rs.colorSum)
     for (int c = 0; c < 3; ++c) out[c] = out[c] + col[4 + c];
   if (rs.fog) {

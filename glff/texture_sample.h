@@ -172,14 +172,15 @@ inline int combineTerms(GLenum mode, bool combine4) {
   return combine4 && (mode == GL_ADD || mode == GL_ADD_SIGNED) ? 4 : 3;
 }
 
-// One channel of a combine function over its terms a[0..3].
-inline float combineFunction(GLenum mode, bool combine4, const float a[4]) {
+// One channel of a combine function over its terms a[0..3]. `firstTakesConstant`: GL_ADD_SIGNED's
+// -0.5 joins the first term, (a0 - 0.5) + a1, where a term is a uniform (see combine); otherwise
+// a0 + (a1 - 0.5) (both read in llvmpipe's NIR, ST_DEBUG=nir).
+inline float combineFunction(GLenum mode, bool combine4, const float a[4], bool firstTakesConstant = false) {
+  if (mode == GL_ADD_SIGNED && !combine4 && firstTakesConstant) return (a[0] + -0.5f) + a[1];
   switch (mode) {
     case GL_REPLACE: return a[0];
     case GL_MODULATE: return a[0] * a[1];
     case GL_ADD: return combine4 ? a[0] * a[1] + a[2] * a[3] : a[0] + a[1];
-    // a0 + (a1 - 0.5), as measured with a texel and a colour either way round; with the environment
-    // colour as a term neither this nor another order matches (docs/known-differences.md).
     case GL_ADD_SIGNED: return combine4 ? (a[0] * a[1] + a[2] * a[3]) + -0.5f : a[0] + (a[1] + -0.5f);
     case GL_INTERPOLATE: return a[0] * a[2] + a[1] * (1.0f - a[2]);
     case GL_SUBTRACT: return a[0] - a[1];
@@ -189,7 +190,14 @@ inline float combineFunction(GLenum mode, bool combine4, const float a[4]) {
   }
 }
 
-inline void combine(const TextureDraw& td, const float tex[4], float col[4]) {
+// Whether a term reaches the fragment program as a uniform: the environment colour, and the primary
+// colour where the vertex program passes a constant current colour as state rather than as a
+// varying (`colorUniform`, the rasterizer's constant colour).
+inline bool uniformTerm(GLenum source, bool colorUniform) {
+  return source == GL_CONSTANT || ((source == GL_PRIMARY_COLOR || source == GL_PREVIOUS) && colorUniform);
+}
+
+inline void combine(const TextureDraw& td, const float tex[4], float col[4], bool colorUniform) {
   const Combine& k = td.combine;
   const bool combine4 = td.envMode == GL_COMBINE4_NV;
   const float* env = td.envColor;
@@ -217,7 +225,8 @@ inline void combine(const TextureDraw& td, const float tex[4], float col[4]) {
     for (int c = 0; c < 3; ++c) {
       float a[4] = {};
       for (int t = 0; t < n; ++t) a[t] = combineTerm(k.sourceRGB[t], k.operandRGB[t], tex, env, prev, c);
-      out[c] = combineFunction(k.modeRGB, combine4, a);
+      out[c] = combineFunction(k.modeRGB, combine4, a,
+                               uniformTerm(k.sourceRGB[0], colorUniform) || uniformTerm(k.sourceRGB[1], colorUniform));
       if (shiftRGB == 0 && combineSaturates(k.modeRGB)) out[c] = mesa::saturate(out[c]);
     }
   }
@@ -225,7 +234,8 @@ inline void combine(const TextureDraw& td, const float tex[4], float col[4]) {
     const int n = combineTerms(k.modeA, combine4);
     float a[4] = {};
     for (int t = 0; t < n; ++t) a[t] = combineTerm(k.sourceA[t], k.operandA[t], tex, env, prev, 3);
-    out[3] = combineFunction(k.modeA, combine4, a);
+    out[3] = combineFunction(k.modeA, combine4, a,
+                             uniformTerm(k.sourceA[0], colorUniform) || uniformTerm(k.sourceA[1], colorUniform));
     if (shiftA == 0 && combineSaturates(k.modeA)) out[3] = mesa::saturate(out[3]);
   }
   if (shiftRGB || shiftA) {
@@ -236,7 +246,7 @@ inline void combine(const TextureDraw& td, const float tex[4], float col[4]) {
   std::copy(out, out + 4, col);
 }
 
-inline void environment(const TextureDraw& td, const float tex[4], float col[4]) {
+inline void environment(const TextureDraw& td, const float tex[4], float col[4], bool colorUniform) {
   const GLenum base = td.image->baseFormat;
   const bool rgbFromTex = base == GL_RGBA || base == GL_RGB || base == GL_LUMINANCE || base == GL_LUMINANCE_ALPHA ||
                           base == GL_INTENSITY;
@@ -267,7 +277,7 @@ inline void environment(const TextureDraw& td, const float tex[4], float col[4])
       if (base == GL_INTENSITY) col[3] = mesa::saturate(col[3] + tex[3]);
       else if (alphaFromTex) col[3] = col[3] * tex[3];
       return;
-    case GL_COMBINE: case GL_COMBINE4_NV: combine(td, tex, col); return;
+    case GL_COMBINE: case GL_COMBINE4_NV: combine(td, tex, col, colorUniform); return;
     default:  // GL_MODULATE
       if (rgbFromTex)
         for (int c = 0; c < 3; ++c) col[c] = tex[c] * col[c];
@@ -371,10 +381,11 @@ inline TexLod pixelLod(const TextureDraw& td, int x, int y, Coords coords, LodCa
 // Unit 0 on one fragment: `st` are the interpolated coordinates already divided by q (s * (1 / q):
 // nir_lower_tex lower_txp); `col` the primary colour in, the textured colour out; `q` the quad's
 // level choice.
-inline void textureFragment(const TextureDraw& td, const float st[2], const TexLod& q, float col[4]) {
+inline void textureFragment(const TextureDraw& td, const float st[2], const TexLod& q, float col[4],
+                            bool colorUniform) {
   float tex[4];
   texsample::sample(td, q, st[0], td.oneD ? 0.0f : st[1], tex);
-  texsample::environment(td, tex, col);
+  texsample::environment(td, tex, col, colorUniform);
 }
 
 // The coordinates s and t divided by q, as the fragment program divides them.
