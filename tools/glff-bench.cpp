@@ -144,6 +144,22 @@ int workloads(int repeat, const std::string& tinyDir, const std::string& csvPath
         median(m), median(g));
   }
   {
+    // Lit and textured (issue 10): a 80 k-triangle sphere filling most of the frame.
+    const glff::bench::Mesh textured = glff::bench::sphereMesh(200, 200);
+    std::vector<double> m, g;
+    auto draw = [&](auto& gl) {
+      glff::bench::litState(gl, 1024, 768, 2);
+      gl.Translatef(0, 0, 1.6f);
+      glff::bench::texturedState(gl);
+      glff::bench::drawMesh(gl, textured, false, true);
+    };
+    for (int i = 0; i < repeat; ++i) {
+      m.push_back(renderMesa(rs, [&](MesaGL& gl) { draw(gl); }).renderMs);
+      g.push_back(renderGlff(rs, [&](glff::Context& gl) { draw(gl); }).renderMs);
+    }
+    row("textured-arrays (80 k triangles, mipmaps)", median(m), median(g));
+  }
+  {
     const glff::bench::Mesh model = glff::bench::sphereMesh(100, 100);
     rs.width = rs.height = 512;
     std::vector<double> mf, mr, gf, gr;
