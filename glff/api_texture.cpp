@@ -74,10 +74,21 @@ bool validType(GLenum type) {
                       GL_UNSIGNED_INT_8_8_8_8_REV, GL_UNSIGNED_INT_10_10_10_2, GL_UNSIGNED_INT_2_10_10_10_REV});
 }
 
+// The client types llvmpipe stores with 8 bits per channel (research/texturing/formats):
+// GL_UNSIGNED_SHORT and most packed types choose other storage, which glff does not have yet.
+int typeBytes(GLenum type) {
+  switch (type) {
+    case GL_UNSIGNED_BYTE: case GL_BYTE: return 1;
+    case GL_SHORT: return 2;
+    case GL_INT: case GL_UNSIGNED_INT: case GL_FLOAT: return 4;
+    default: return 0;
+  }
+}
+
 // Whether the unpack state's offsets of a w x h image fit in 64 bits (skip rows times a row length
 // near 2^31 need not): where they do not, no memory could hold what the state describes.
 bool unpackAddressable(const PixelStore& ps, int w, int h, GLenum format, GLenum type) {
-  const int64_t elem = int64_t(formatComponents(format)) * (type == GL_FLOAT ? 4 : 1);
+  const int64_t elem = int64_t(formatComponents(format)) * typeBytes(type);
   const int64_t rowPixels = ps.rowLength > 0 ? ps.rowLength : w;
   int64_t row = 0, skip = 0, last = 0;
   return !__builtin_mul_overflow(rowPixels, elem + ps.alignment, &row) &&
@@ -101,12 +112,15 @@ void storeTexel(const uint8_t rgba[4], GLenum base, uint8_t t[4]) {
 // A client image converted to what the texture stores: `w` x `h` texels of `base` (RGBA bytes, the
 // base format's expansion). Source groups become R, G, B, A with (0, 0, 0, 1) for what they lack and
 // luminance copied to R, G and B (GL 1.5 section 3.6.4); floats become bytes as Mesa's
-// _mesa_float_to_unorm does (clamp, then x * 255 rounded to even).
+// _mesa_float_to_unorm does (clamp, then x * 255 rounded to even), and so do the integer types
+// after _mesa_format_convert's conversion to float (_mesa_snorm_to_float: x * (1 / 127), the most
+// negative value -1; _mesa_unorm_to_float: x * (1 / 4294967295)): 10 220 values of the four types
+// measured against OSMesa (research/texturing/formats/types.c), none differs.
 std::vector<uint8_t> unpackImage(const PixelStore& ps, int w, int h, GLenum format, GLenum type, const void* pixels,
                                  GLenum base) {
   std::vector<uint8_t> out(size_t(w) * size_t(h) * 4);
   const int n = formatComponents(format);
-  const int bytes = type == GL_FLOAT ? 4 : 1;
+  const int bytes = typeBytes(type);
   const int64_t rowPixels = ps.rowLength > 0 ? ps.rowLength : w;
   const int64_t elem = int64_t(n) * bytes;
   int64_t rowStride = rowPixels * elem;
@@ -114,9 +128,28 @@ std::vector<uint8_t> unpackImage(const PixelStore& ps, int w, int h, GLenum form
   const uint8_t* src = static_cast<const uint8_t*>(pixels) + int64_t(ps.skipRows) * rowStride + int64_t(ps.skipPixels) * elem;
   auto channel = [&](const uint8_t* p, int k) -> uint8_t {
     if (type == GL_UNSIGNED_BYTE) return p[k];
+    if (type == GL_BYTE) {
+      const int8_t v = static_cast<int8_t>(p[k]);
+      return mesa::floatToUnorm8(v == -128 ? -1.0f : static_cast<float>(v) * (1.0f / 127.0f));
+    }
     uint8_t b[4];
-    std::memcpy(b, p + 4 * k, 4);
-    if (ps.swapBytes) std::swap(b[0], b[3]), std::swap(b[1], b[2]);
+    std::memcpy(b, p + bytes * k, static_cast<size_t>(bytes));
+    if (ps.swapBytes) std::reverse(b, b + bytes);
+    if (type == GL_SHORT) {
+      int16_t v;
+      std::memcpy(&v, b, 2);
+      return mesa::floatToUnorm8(v == -32768 ? -1.0f : static_cast<float>(v) * (1.0f / 32767.0f));
+    }
+    if (type == GL_INT) {
+      int32_t v;
+      std::memcpy(&v, b, 4);
+      return mesa::floatToUnorm8(v == INT32_MIN ? -1.0f : static_cast<float>(v) * (1.0f / 2147483647.0f));
+    }
+    if (type == GL_UNSIGNED_INT) {
+      uint32_t v;
+      std::memcpy(&v, b, 4);
+      return mesa::floatToUnorm8(static_cast<float>(v) * (1.0f / 4294967295.0f));
+    }
     float f;
     std::memcpy(&f, b, 4);
     return mesa::floatToUnorm8(f);  // _mesa_float_to_unorm: the colour write's rule
@@ -472,7 +505,7 @@ void texImage(ContextImpl& c, int dims, GLenum target, GLint level, GLint intern
     return;
   }
   if (!dimensionsOK) return c.setError(GL_INVALID_VALUE);
-  if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) {
+  if (!typeBytes(type)) {
     warnUnimplemented(("glTexImage from " + enumName(type) + " data").c_str());
     return c.setError(GL_INVALID_OPERATION);
   }
@@ -514,7 +547,7 @@ bool compileTextureImage(ContextImpl& c, GLsizei width, GLsizei height, GLenum f
     listCompileError(c, GL_INVALID_OPERATION);
     return true;
   }
-  const bool simple = formatComponents(format) && (type == GL_UNSIGNED_BYTE || type == GL_FLOAT) && pixels &&
+  const bool simple = formatComponents(format) && typeBytes(type) && pixels &&
                       width > 0 && height > 0 && width <= kMaxTextureSize + 2 && height <= kMaxTextureSize + 2 &&
                       unpackAddressable(c.arrays.unpack, width, height, format, type);
   std::vector<uint8_t> rgba;
@@ -560,7 +593,7 @@ void texSubImage(ContextImpl& c, int dims, GLenum target, GLint level, GLint x, 
   // The image has no border (st strips it at glTexImage, and Mesa's checks take border 0).
   if (width < 0 || height < 0 || x < 0 || y < 0 || int64_t(x) + width > img.width || int64_t(y) + height > img.height)
     return c.setError(GL_INVALID_VALUE);
-  if (type != GL_UNSIGNED_BYTE && type != GL_FLOAT) {
+  if (!typeBytes(type)) {
     warnUnimplemented(("glTexSubImage from " + enumName(type) + " data").c_str());
     return c.setError(GL_INVALID_OPERATION);
   }
