@@ -692,7 +692,7 @@ class Fuzzer {
     static constexpr GLint kInternal[] = {GL_RGBA, GL_RGB, GL_LUMINANCE, GL_ALPHA, GL_INTENSITY, GL_LUMINANCE_ALPHA,
                                           1, 2, 3, 4, 5, 0, GL_RGBA4, GL_RGB8, GL_R3_G3_B2, GL_BGRA};
     static constexpr GLenum kTexTypes[] = {GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, GL_FLOAT, GL_UNSIGNED_SHORT, GL_BYTE,
-                                           GL_UNSIGNED_SHORT_5_6_5, GL_RGBA};
+                                           GL_UNSIGNED_SHORT_5_6_5, GL_RGBA, GL_SHORT, GL_INT, GL_UNSIGNED_INT};
     static constexpr GLenum kParams[] = {GL_TEXTURE_MIN_FILTER, GL_TEXTURE_MAG_FILTER, GL_TEXTURE_WRAP_S,
                                          GL_TEXTURE_WRAP_T, GL_TEXTURE_BORDER_COLOR, GL_TEXTURE_PRIORITY,
                                          GL_TEXTURE_BASE_LEVEL, GL_TEXTURE_MAX_LEVEL, GL_GENERATE_MIPMAP, GL_TEXTURE_WIDTH};
@@ -714,7 +714,9 @@ class Fuzzer {
         const GLint internal = in_.byte() % 8 ? in_.pick(kInternal) : in_.i();
         const int n = format == GL_RGBA || format == GL_BGRA ? 4 : format == GL_RGB || format == GL_BGR ? 3
                       : format == GL_LUMINANCE_ALPHA ? 2 : 1;
-        const int s = type == GL_UNSIGNED_BYTE || type == GL_BYTE ? 1 : type == GL_FLOAT ? 4 : 2;
+        const int s = type == GL_UNSIGNED_BYTE || type == GL_BYTE                       ? 1
+                      : type == GL_FLOAT || type == GL_INT || type == GL_UNSIGNED_INT ? 4
+                                                                                        : 2;
         const glff::PixelStore& ps = impl().arrays.unpack;
         int64_t bytes = 0;
         if (w > 0 && h > 0 && std::max({int64_t(ps.rowLength), int64_t(ps.skipRows), int64_t(ps.skipPixels),
