@@ -257,11 +257,15 @@ class Generator {
         const GLint internal = internals[texPick(8)];
         const GLenum format = formats[texPick(5)];
         const GLsizei w = static_cast<GLsizei>(1 + texPick(6)), h = static_cast<GLsizei>(1 + texPick(6));
-        std::vector<GLubyte> data(static_cast<size_t>(w) * h * 4);
+        // Random bytes read as each client type stored with 8 bits (4 bytes a component at most).
+        static const GLenum types[] = {GL_UNSIGNED_BYTE, GL_UNSIGNED_BYTE, GL_BYTE, GL_SHORT, GL_INT, GL_UNSIGNED_INT};
+        const GLenum type = types[texPick(6)];
+        std::vector<GLubyte> data(static_cast<size_t>(w) * h * 4 * 4);
         for (GLubyte& b : data) b = static_cast<GLubyte>(texRng_());
-        return CALL("TexImage2D " + std::to_string(internal) + " " + std::to_string(w) + "x" + std::to_string(h),
+        return CALL("TexImage2D " + std::to_string(internal) + " " + std::to_string(w) + "x" + std::to_string(h) + " type " +
+                        std::to_string(type),
                     gl.PixelStorei(GL_UNPACK_ALIGNMENT, 1);
-                    gl.TexImage2D(GL_TEXTURE_2D, 0, internal, w, h, 0, format, GL_UNSIGNED_BYTE, data.data()));
+                    gl.TexImage2D(GL_TEXTURE_2D, 0, internal, w, h, 0, format, type, data.data()));
       }
       case 1: {
         static const GLint mins[] = {GL_NEAREST, GL_LINEAR, GL_NEAREST_MIPMAP_NEAREST, GL_LINEAR_MIPMAP_NEAREST,
