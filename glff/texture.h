@@ -69,7 +69,6 @@ struct TexGen {
   float eyePlane[4] = {0, 0, 0, 0};  // in eye coordinates: glTexGen takes it through the inverse modelview
 };
 
-// Texture unit 0: its bindings (the default objects are name 0), environment and texgen.
 // GL_COMBINE's state (ARB_texture_env_combine with the dot3, crossbar, ATI_texture_env_combine3 and
 // NV_texture_env_combine4 extensions llvmpipe exposes; texstate.c default_combine_state): per term
 // a source and an operand, for RGB and alpha, and the scales as shifts.
@@ -82,6 +81,7 @@ struct Combine {
   int shiftRGB = 0, shiftA = 0;  // GL_RGB_SCALE and GL_ALPHA_SCALE are 1 << shift
 };
 
+// Texture unit 0: its bindings (the default objects are name 0), environment and texgen.
 struct TextureUnit {
   std::shared_ptr<TextureObject> bound1D, bound2D, bound3D, boundCube;
   GLenum envMode = GL_MODULATE;

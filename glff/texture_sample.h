@@ -175,13 +175,14 @@ inline int combineTerms(GLenum mode, bool combine4) {
 // One channel of a combine function over its terms a[0..3]. `firstTakesConstant`: GL_ADD_SIGNED's
 // -0.5 joins the first term, (a0 - 0.5) + a1, where a term is a uniform (see combine); otherwise
 // a0 + (a1 - 0.5) (both read in llvmpipe's NIR, ST_DEBUG=nir).
-inline float combineFunction(GLenum mode, bool combine4, const float a[4], bool firstTakesConstant = false) {
-  if (mode == GL_ADD_SIGNED && !combine4 && firstTakesConstant) return (a[0] + -0.5f) + a[1];
+inline float combineFunction(GLenum mode, bool combine4, const float a[4], bool firstTakesConstant) {
   switch (mode) {
     case GL_REPLACE: return a[0];
     case GL_MODULATE: return a[0] * a[1];
     case GL_ADD: return combine4 ? a[0] * a[1] + a[2] * a[3] : a[0] + a[1];
-    case GL_ADD_SIGNED: return combine4 ? (a[0] * a[1] + a[2] * a[3]) + -0.5f : a[0] + (a[1] + -0.5f);
+    case GL_ADD_SIGNED:
+      if (combine4) return (a[0] * a[1] + a[2] * a[3]) + -0.5f;
+      return firstTakesConstant ? (a[0] + -0.5f) + a[1] : a[0] + (a[1] + -0.5f);
     case GL_INTERPOLATE: return a[0] * a[2] + a[1] * (1.0f - a[2]);
     case GL_SUBTRACT: return a[0] - a[1];
     case GL_MODULATE_ADD_ATI: return a[0] * a[2] + a[1];
@@ -222,11 +223,11 @@ inline void combine(const TextureDraw& td, const float tex[4], float col[4], boo
     if (dot3Alpha) out[3] = dot;
   } else {
     const int n = combineTerms(k.modeRGB, combine4);
+    const bool uniform = uniformTerm(k.sourceRGB[0], colorUniform) || uniformTerm(k.sourceRGB[1], colorUniform);
     for (int c = 0; c < 3; ++c) {
       float a[4] = {};
       for (int t = 0; t < n; ++t) a[t] = combineTerm(k.sourceRGB[t], k.operandRGB[t], tex, env, prev, c);
-      out[c] = combineFunction(k.modeRGB, combine4, a,
-                               uniformTerm(k.sourceRGB[0], colorUniform) || uniformTerm(k.sourceRGB[1], colorUniform));
+      out[c] = combineFunction(k.modeRGB, combine4, a, uniform);
       if (shiftRGB == 0 && combineSaturates(k.modeRGB)) out[c] = mesa::saturate(out[c]);
     }
   }

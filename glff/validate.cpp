@@ -206,10 +206,11 @@ void validateTexture(ContextImpl& ctx, DerivedState& out) {
   }
   std::copy(b, b + 4, td.borderColor);
   td.combine = ctx.textures.unit.combine;
-  for (const auto* sources : {&td.combine.sourceRGB, &td.combine.sourceA})
-    for (GLenum src : *sources)
-      if (src > GL_TEXTURE0 && src < GL_TEXTURE0 + 8)
-        warnUnimplemented("GL_COMBINE sources from texture units other than 0", "they read as zero");
+  if (td.envMode == GL_COMBINE || td.envMode == GL_COMBINE4_NV)
+    for (const auto* sources : {&td.combine.sourceRGB, &td.combine.sourceA})
+      for (GLenum src : *sources)
+        if (src > GL_TEXTURE0 && src < GL_TEXTURE0 + 8)
+          warnUnimplemented("GL_COMBINE sources from texture units other than 0", "they read as zero");
 }
 
 }  // namespace
